@@ -43,8 +43,11 @@
 #define TOL_MEAN 2e-5
 #endif
 
+#define KAPPA_NH 4 /* harmonics whose induced power is printed */
+
 typedef struct {
     double t, pi, pi0, mx, my, mu, kappa, kappa0;
+    double p_n[KAPPA_NH]; /* induced power of the n/rev parts, W */
 } ff_t;
 
 static double g_da[ROTOR_N_ELEM], g_area;
@@ -94,6 +97,25 @@ static ff_t run_point(const rotor_config_t *cfg, double v, double alpha_deg, dou
                 o.pi += fz[j][b][e] * vi[j][b][e] * dr / n;
                 o.pi0 += fz[j][b][e] * vbar[e] * dr / n;
             }
+    /* Where the harmonics' (negative) induced power comes from: per blade
+     * and element, the mean of f_z v_i over the revolution split by the
+     * blade's own harmonics n of azimuth, a_0 a_0 + sum_n (a_n a_n + b_n
+     * b_n) / 2 (Parseval; independent of where azimuth zero is). */
+    for (int b = 0; b < ROTOR_N_BLADES; b++)
+        for (int e = 0; e < ROTOR_N_ELEM; e++) {
+            const double dr = D(cfg->blade->dr_e[e]);
+            for (int h = 1; h <= KAPPA_NH; h++) {
+                double af = 0, bf = 0, av = 0, bv = 0;
+                for (unsigned j = 0; j < n; j++) {
+                    const double ps = 2.0 * PI_D * j / n;
+                    af += fz[j][b][e] * cos(h * ps) / n;
+                    bf += fz[j][b][e] * sin(h * ps) / n;
+                    av += vi[j][b][e] * cos(h * ps) / n;
+                    bv += vi[j][b][e] * sin(h * ps) / n;
+                }
+                o.p_n[h - 1] += 2.0 * (af * av + bf * bv) * dr;
+            }
+        }
     const double a = alpha_deg * DEG_D, vx = v * cos(a), vz = v * sin(a);
     const double target = o.t / (2.0 * D(cfg->rho) * g_area);
     double lo = -50.0, hi = 50.0;
@@ -137,6 +159,9 @@ static void test_kappa_forward_flight(void **state)
                       "W): kappa %.4f, kappa_0 %.4f\n",
                       BUILD_NAME, o.mu, tilt[k], c, s, o.mx, o.my, o.t, o.pi, o.pi0, o.kappa,
                       o.kappa0);
+        print_message("  induced power of the n/rev parts of f_z v_i, n = 1..4: %.0f %.0f %.0f "
+                      "%.0f W\n",
+                      o.p_n[0], o.p_n[1], o.p_n[2], o.p_n[3]);
         assert_true(fabs(o.mx) < 20.0 && fabs(o.my) < 20.0);
         assert_true(o.kappa0 >= 1.0);
     }
