@@ -26,6 +26,29 @@ static uart_owner_t g_uart_owner = UART_OWNER_TEXT;
 static pitch_operator_t g_shape_for, g_seen;
 static uint32_t g_seen_step, g_polled_step;
 
+/* The sentence of the last failed IC: the step that failed and why
+ * (rotor_ic_failure), composed when it failed, before the roll-back's own
+ * IC could overwrite the reason. */
+static char g_ic_text[200] = "initial-condition computation failed";
+
+static unsigned append(char *dst, unsigned at, unsigned cap, const char *src)
+{
+    while (*src != '\0' && at + 1 < cap)
+        dst[at++] = *src++;
+    dst[at] = '\0';
+    return at;
+}
+
+static void note_ic_failure(const char *why, const char *tail)
+{
+    unsigned n = append(g_ic_text, 0, sizeof g_ic_text, "initial-condition computation failed");
+    if (why[0] != '\0') {
+        n = append(g_ic_text, n, sizeof g_ic_text, " in ");
+        n = append(g_ic_text, n, sizeof g_ic_text, why);
+    }
+    (void)append(g_ic_text, n, sizeof g_ic_text, tail);
+}
+
 const char *control_error_text(int rc)
 {
     switch (rc) {
@@ -33,8 +56,7 @@ const char *control_error_text(int rc)
     case CONTROL_E_RANGE: return "value out of range";
     case CONTROL_E_MODE: return "not allowed in the current mode";
     case CONTROL_E_FAULTED: return "a fault is latched: enter IC first";
-    case CONTROL_E_IC_FAILED:
-        return "initial-condition computation failed: previous configuration restored";
+    case CONTROL_E_IC_FAILED: return g_ic_text;
     case CONTROL_E_UNKNOWN: return "no such name or id";
     case CONTROL_E_CONFIG: return "executive or step timer did not start";
     case CONTROL_E_IC_ONLY: return "IC mode only: enter `ic` first";
@@ -165,6 +187,8 @@ static int start(void)
     if (exec_init(&g_exec, &ecfg) != EXEC_OK)
         return CONTROL_E_CONFIG;
     const int rc = from_exec(exec_run_ic(&g_exec));
+    if (rc == CONTROL_E_IC_FAILED)
+        note_ic_failure(rotor_ic_failure(), "");
     if (rc != CONTROL_OK)
         return rc;
     shape_built();
@@ -194,6 +218,8 @@ int control_set_mode(exec_mode_t mode)
     if (mode == EXEC_MODE_IC)
         notify_reconfigure(); /* the step numbers restart */
     const int rc = from_exec(exec_set_mode(&g_exec, mode));
+    if (rc == CONTROL_E_IC_FAILED)
+        note_ic_failure(rotor_ic_failure(), "");
     if (rc == CONTROL_OK && mode == EXEC_MODE_IC)
         shape_built();
     return rc;
@@ -224,15 +250,20 @@ static int reconfigure(const rotor_config_t *cfg, uint32_t rpm, const scenario_t
         shape_built();
         return CONTROL_OK;
     }
+    const char *why = rc == CONTROL_E_IC_FAILED ? rotor_ic_failure() : "";
     g_cfg = old_cfg;
     g_rpm = old_rpm;
     g_scenario = old_sc;
+    int back;
     if (new_rate) {
         bsp_step_timer_stop();
-        (void)start();
+        back = start();
     } else {
-        (void)exec_run_ic(&g_exec);
+        back = from_exec(exec_run_ic(&g_exec));
     }
+    if (rc == CONTROL_E_IC_FAILED)
+        note_ic_failure(why, back == CONTROL_OK ? ": previous configuration restored"
+                                                : ": the previous configuration's IC failed too");
     shape_built();
     return rc;
 }

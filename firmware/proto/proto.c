@@ -109,6 +109,8 @@ static void reply_rc(uint8_t type, uint16_t seq, int code)
     };
     if (code == PROTO_E_OK)
         reply_ack(type, seq);
+    else if (code == PROTO_E_IC_FAILED) /* which step failed and why */
+        reply_nak(type, seq, code, control_error_text(CONTROL_E_IC_FAILED));
     else if (code > 0 && code < PROTO_E_COUNT)
         reply_nak(type, seq, code, why[code]);
 }

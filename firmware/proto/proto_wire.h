@@ -13,7 +13,7 @@
 #define PW_NAK_TYPE 2 /* u8: the request's type */
 #define PW_NAK_CODE 3 /* u8: PROTO_E_* */
 #define PW_NAK_TEXT 4 /* the reason, text without NUL, to the end */
-#define PW_NAK_TEXT_MAX 64
+#define PW_NAK_TEXT_MAX 200 /* an IC failure names its step and reason */
 
 /* --- HELLO_R --- */
 #define PW_HELLO_VERSION 2         /* u8 */

@@ -106,6 +106,18 @@ static real_t static_thrust(const root_k_t *k, const root_in_t *in)
     return t;
 }
 
+/* Why the last IC failed (rotor_ic_failure); one sentence per step. */
+static const char *g_ic_failure = "";
+
+_Static_assert(ROTOR_RPM_MIN == 500u && ROTOR_RPM_MAX == 1400u,
+               "the rotor-speed sentence of model_build() names the limits");
+
+static int ic_fail(const char *why)
+{
+    g_ic_failure = why;
+    return -1;
+}
+
 /* Blades at rest in static equilibrium under the loads at the current
  * azimuths and controls, with the momentum inflow of the resulting thrust:
  * q_i = f_i / nu_i^2, iterated with under-relaxation (IC mode, bounded). */
@@ -121,7 +133,7 @@ static int find_equilibrium(rotor_model_t *r)
     for (int it = 0; it < IC_ITERATIONS; it++) {
         if (thrust_proc_ic(&r->thrust_k, &r->thrust, &r->cfg, r->h, thrust, r->pitch_out.v_x,
                            r->pitch_out.v_z, az_next) != 0)
-            return -1;
+            return ic_fail("THRUST: pitch-horn arm not positive or harmonic analysis invalid");
         inflow_bem_install(&r->bem, &r->thrust.inflow, thrust, r->pitch_out.v_x, r->pitch_out.v_z);
         r->aero_in.inflow = r->thrust.inflow;
         memcpy(r->aero_in.x, x, sizeof x);
@@ -145,7 +157,7 @@ static int find_equilibrium(rotor_model_t *r)
     thrust = static_thrust(&r->root_k, &r->root_in);
     if (thrust_proc_ic(&r->thrust_k, &r->thrust, &r->cfg, r->h, thrust, r->pitch_out.v_x,
                        r->pitch_out.v_z, az_next) != 0)
-        return -1;
+        return ic_fail("THRUST: pitch-horn arm not positive or harmonic analysis invalid");
     inflow_bem_install(&r->bem, &r->thrust.inflow, thrust, r->pitch_out.v_x, r->pitch_out.v_z);
     r->aero_in.inflow = r->thrust.inflow;
     root_start(&r->root_k, &r->root, x, f, &r->root_out);
@@ -155,16 +167,23 @@ static int find_equilibrium(rotor_model_t *r)
     for (int bl = 0; bl < ROTOR_N_BLADES; bl++)
         for (int m = 0; m < ROTOR_N_MODES; m++)
             sum += x[bl][m].q + f[bl][m];
-    return (sum - sum == RC(0.0)) ? 0 : -1;
+    if (!(sum - sum == RC(0.0)))
+        return ic_fail("equilibrium: the static blade solution is not finite (a table or "
+                       "load gave NaN or infinity)");
+    return 0;
 }
 
 /* IC: a complete model for cfg and the inputs in r (not yet live). */
 static int model_build(rotor_model_t *r, const rotor_config_t *cfg, const pitch_in_t *in)
 {
     const unsigned n = cfg->steps_per_rev;
-    if (!rotor_steps_per_rev_valid(n) || !(cfg->omega >= (real_t)ROTOR_RPM_MIN * RT_RPM) ||
-        !(cfg->omega <= (real_t)ROTOR_RPM_MAX * RT_RPM) || pitch_validate(in) != 0)
-        return -1;
+    if (!rotor_steps_per_rev_valid(n))
+        return ic_fail("steps per revolution not 60, 120 or 240");
+    if (!(cfg->omega >= (real_t)ROTOR_RPM_MIN * RT_RPM) ||
+        !(cfg->omega <= (real_t)ROTOR_RPM_MAX * RT_RPM))
+        return ic_fail("rotor speed outside 500..1400 rpm");
+    if (pitch_validate(in) != 0)
+        return ic_fail("an operator, harmonic or external pitch input is out of range");
     memset(r, 0, sizeof *r);
     r->cfg = *cfg;
     recip_t inv;
@@ -172,10 +191,16 @@ static int model_build(rotor_model_t *r, const rotor_config_t *cfg, const pitch_
     r->two_pi_over_n = RT_TWO_PI * inv.x;
     r->h = r->two_pi_over_n / cfg->omega; /* IC: divide */
     r->pitch_in = *in;
-    if (aero_proc_ic(&r->aero_k, cfg) != 0 || root_proc_ic(&r->root_k, cfg, r->h) != 0 ||
-        pitch_ic(&r->pitch, cfg->omega, n, &cfg->rates, 0, in, &r->pitch_out) != 0 ||
-        inflow_bem_init(&r->bem, cfg) != 0)
-        return -1;
+    if (aero_proc_ic(&r->aero_k, cfg) != 0)
+        return ic_fail("AERO: air data or section geometry out of range (temperature "
+                       "150..350 K, density and chord positive, elastic axis on the chord)");
+    if (root_proc_ic(&r->root_k, cfg, r->h) != 0)
+        return ic_fail("ROOT: modal table or damping invalid, or a mode without a positive "
+                       "frequency or mass at this rotor speed");
+    if (pitch_ic(&r->pitch, cfg->omega, n, &cfg->rates, 0, in, &r->pitch_out) != 0)
+        return ic_fail("PITCH: azimuth table or rate limits invalid");
+    if (inflow_bem_init(&r->bem, cfg) != 0)
+        return ic_fail("inflow: low-speed blend limits invalid (need 0 <= mu_lo < mu_hi)");
     copy_pitch_outputs(r);
     return find_equilibrium(r);
 }
@@ -183,6 +208,7 @@ static int model_build(rotor_model_t *r, const rotor_config_t *cfg, const pitch_
 int rotor_ic(const rotor_config_t *cfg, const pitch_in_t *in)
 {
     rotor_model_t *r = &g_new;
+    g_ic_failure = "";
     if (model_build(r, cfg, in) != 0)
         return -1;
     /* commit: the live model is replaced only now */
@@ -193,12 +219,18 @@ int rotor_ic(const rotor_config_t *cfg, const pitch_in_t *in)
     return 0;
 }
 
+const char *rotor_ic_failure(void)
+{
+    return g_ic_failure;
+}
+
 int rotor_inflow_refresh(void)
 {
     /* the IC of the live configuration at the operator's current targets,
      * built aside in the IC buffer; only its inflow shape goes live */
     rotor_model_t *r = &g_new;
     pitch_in_t in;
+    g_ic_failure = "";
     rotor_get_inputs(&in);
     const rotor_config_t cfg = g_live.cfg;
     if (model_build(r, &cfg, &in) != 0)
@@ -211,7 +243,9 @@ int rotor_inflow_refresh(void)
 
 int rotor_ic_scenario(const rotor_config_t *cfg, const scenario_t *sc)
 {
-    if (sc == NULL || sc->n_events > SCENARIO_MAX_EVENTS || rotor_ic(cfg, &sc->initial) != 0)
+    if (sc == NULL || sc->n_events > SCENARIO_MAX_EVENTS)
+        return ic_fail("no scenario, or one with too many timed events");
+    if (rotor_ic(cfg, &sc->initial) != 0)
         return -1;
     for (unsigned i = 0; i < sc->n_events; i++)
         g_event_step[i] = (uint32_t)(sc->events[i].at_rev * (real_t)cfg->steps_per_rev + RC(0.5));

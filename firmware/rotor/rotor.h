@@ -38,6 +38,11 @@ void rotor_config_default(rotor_config_t *cfg);
  * configuration or the inputs are invalid. */
 int rotor_ic(const rotor_config_t *cfg, const pitch_in_t *in);
 
+/* Why the last rotor_ic(), rotor_ic_scenario() or rotor_inflow_refresh()
+ * failed: the step (the process's IC, the equilibrium) and the reason, one
+ * sentence without a full stop; "" after a success. */
+const char *rotor_ic_failure(void);
+
 /* Background only (never in the step interrupt; not concurrently with
  * rotor_ic(), whose buffer it uses): recompute the low-speed inflow shape
  * (annulus momentum, MODEL.md 6, firmware/inflow/inflow_bem.h) for the

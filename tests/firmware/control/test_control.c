@@ -125,6 +125,11 @@ static void test_failed_ic_rolls_back(void **state)
     const int calls = g_hook_calls;
     assert_int_equal(control_reconfigure(&cfg), CONTROL_E_IC_FAILED);
     assert_true(g_hook_calls > calls); /* the hooks ran before the IC */
+    /* the reason names the step that failed, and the roll-back */
+    const char *why = control_error_text(CONTROL_E_IC_FAILED);
+    print_message("%s\n", why);
+    assert_non_null(strstr(why, "equilibrium"));
+    assert_non_null(strstr(why, "previous configuration restored"));
     const control_status_t after = status();
     assert_ptr_equal(after.cfg.airfoil, before.cfg.airfoil);
     assert_int_equal(after.mode, EXEC_MODE_IC);
