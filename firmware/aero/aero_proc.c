@@ -101,6 +101,17 @@ static inline void section_pitch(real_t theta, real_t s_t, real_t c_t, real_t s_
 #endif
 }
 
+real_t aero_proc_tip_mach(const aero_proc_k_t *k, real_t v_x)
+{
+    return (k->omega_r[ROTOR_N_ELEM - 1] + abs_r(v_x)) * k->section.inv_a;
+}
+
+real_t aero_proc_mach_limit(const aero_proc_k_t *k)
+{
+    const aero_axis_t *ax = &k->airfoil->ma_x;
+    return ax->x0 + (real_t)(ax->n - 1) / ax->inv_dx; /* background: divide */
+}
+
 void aero_proc_step(const aero_proc_k_t *k, const aero_in_t *in, aero_out_t *out)
 {
     const real_t inv_a = k->section.inv_a, q_c = k->q_c_on, q_c2 = k->q_c2_on;

@@ -79,6 +79,17 @@ typedef struct {
  * elastic axis outside the chord). */
 int aero_proc_ic(aero_proc_k_t *k, const rotor_config_t *cfg);
 
+/* The section tables' envelope (background or IC; divides): the chordwise
+ * Mach number of the outermost element on the advancing side, (Omega r_9 +
+ * |V_x|) / a, for a free stream V_x along the disc (m/s), and the tables'
+ * last Ma_x breakpoint. Above it every look-up there is clamped to the
+ * table's edge (counted as clamped_ma_x): the loads are no longer the
+ * section's, so an operating point beyond it is refused (rotor.c). The
+ * elastic lead velocity and U_P sin(theta) move Ma_x by well under the
+ * 0.01 table spacing at the default rotor. */
+real_t aero_proc_tip_mach(const aero_proc_k_t *k, real_t v_x);
+real_t aero_proc_mach_limit(const aero_proc_k_t *k);
+
 /* One evaluation of all 36 elements. */
 void aero_proc_step(const aero_proc_k_t *k, const aero_in_t *in, aero_out_t *out);
 

@@ -29,7 +29,7 @@ static uint32_t g_seen_step, g_polled_step;
 /* The sentence of the last failed IC: the step that failed and why
  * (rotor_ic_failure), composed when it failed, before the roll-back's own
  * IC could overwrite the reason. */
-static char g_ic_text[200] = "initial-condition computation failed";
+static char g_ic_text[CONTROL_TEXT_MAX] = "initial-condition computation failed";
 
 static unsigned append(char *dst, unsigned at, unsigned cap, const char *src)
 {
@@ -60,6 +60,9 @@ const char *control_error_text(int rc)
     case CONTROL_E_UNKNOWN: return "no such name or id";
     case CONTROL_E_CONFIG: return "executive or step timer did not start";
     case CONTROL_E_IC_ONLY: return "IC mode only: enter `ic` first";
+    case CONTROL_E_TABLES:
+        return "the advancing tip would pass the section tables' Mach range (lower the tunnel or "
+               "rotor speed)";
     default: return "?";
     }
 }
@@ -299,7 +302,8 @@ void control_get_inputs(pitch_in_t *in)
 
 int control_set_inputs(const pitch_in_t *in)
 {
-    return rotor_set_inputs(in) == 0 ? CONTROL_OK : CONTROL_E_RANGE;
+    const int rc = rotor_set_inputs(in);
+    return rc == 0 ? CONTROL_OK : (rc == -2 ? CONTROL_E_TABLES : CONTROL_E_RANGE);
 }
 
 void control_poll(void)

@@ -34,8 +34,12 @@ typedef enum {
     CONTROL_E_UNKNOWN = -5,   /* no such parameter or scenario */
     CONTROL_E_CONFIG = -6,    /* executive or step timer would not start */
     CONTROL_E_IC_ONLY = -7,   /* changes what the IC builds from: IC mode only */
+    CONTROL_E_TABLES = -8,    /* the advancing tip would leave the section tables */
 } control_rc_t;
 
+/* The sentence of an outcome, at most CONTROL_TEXT_MAX bytes with its NUL
+ * (an IC failure names its step and reason: rotor_ic_failure). */
+#define CONTROL_TEXT_MAX 200
 const char *control_error_text(int rc);
 
 /* Default scenario of a fresh start: forward flight at mu = 0.3. */

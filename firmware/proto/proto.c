@@ -76,6 +76,8 @@ static void reply_ack(uint8_t type, uint16_t seq)
     proto_send(PROTO_T_ACK, p, sizeof p);
 }
 
+_Static_assert(PW_NAK_TEXT_MAX + 1 >= CONTROL_TEXT_MAX, "a NAK carries any control sentence");
+
 static void reply_nak(uint8_t type, uint16_t seq, int code, const char *why)
 {
     uint8_t p[PW_NAK_TEXT + PW_NAK_TEXT_MAX];

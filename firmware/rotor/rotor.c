@@ -9,6 +9,7 @@
 #include "core/consts.h"
 #include "inflow/inflow_bem.h"
 #include "math/recip.h"
+#include "math/trig.h"
 
 #define IC_ITERATIONS 200 /* static equilibrium: fixed-point passes (IC only) */
 #define IC_RELAX RC(0.5)  /* under-relaxation of the static deflection update */
@@ -118,6 +119,16 @@ static int ic_fail(const char *why)
     return -1;
 }
 
+/* The operator's target inside the section tables' envelope (aero_proc.h):
+ * the advancing tip's chordwise Mach number at that tunnel speed and shaft
+ * tilt within the tables' last Ma_x breakpoint. */
+static int within_tables(const aero_proc_k_t *k, const pitch_operator_t *t)
+{
+    real_t s_a, c_a;
+    trig_sincos(t->alpha_s, &s_a, &c_a);
+    return aero_proc_tip_mach(k, t->v_tunnel * c_a) <= aero_proc_mach_limit(k);
+}
+
 /* Blades at rest in static equilibrium under the loads at the current
  * azimuths and controls, with the momentum inflow of the resulting thrust:
  * q_i = f_i / nu_i^2, iterated with under-relaxation (IC mode, bounded). */
@@ -168,8 +179,8 @@ static int find_equilibrium(rotor_model_t *r)
         for (int m = 0; m < ROTOR_N_MODES; m++)
             sum += x[bl][m].q + f[bl][m];
     if (!(sum - sum == RC(0.0)))
-        return ic_fail("equilibrium: the static blade solution is not finite (a table or "
-                       "load gave NaN or infinity)");
+        return ic_fail("equilibrium: the static blade solution is not finite (NaN or infinity "
+                       "from a table or load)");
     return 0;
 }
 
@@ -192,11 +203,14 @@ static int model_build(rotor_model_t *r, const rotor_config_t *cfg, const pitch_
     r->h = r->two_pi_over_n / cfg->omega; /* IC: divide */
     r->pitch_in = *in;
     if (aero_proc_ic(&r->aero_k, cfg) != 0)
-        return ic_fail("AERO: air data or section geometry out of range (temperature "
-                       "150..350 K, density and chord positive, elastic axis on the chord)");
+        return ic_fail("AERO: air data or section out of range (150..350 K, density and chord > 0, "
+                       "elastic axis on the chord)");
+    if (!within_tables(&r->aero_k, &in->target))
+        return ic_fail("AERO: the advancing tip would pass the section tables' Mach range (lower "
+                       "the tunnel or rotor speed)");
     if (root_proc_ic(&r->root_k, cfg, r->h) != 0)
-        return ic_fail("ROOT: modal table or damping invalid, or a mode without a positive "
-                       "frequency or mass at this rotor speed");
+        return ic_fail("ROOT: modal table or damping invalid, or a mode with no positive frequency "
+                       "or mass at this rotor speed");
     if (pitch_ic(&r->pitch, cfg->omega, n, &cfg->rates, 0, in, &r->pitch_out) != 0)
         return ic_fail("PITCH: azimuth table or rate limits invalid");
     if (inflow_bem_init(&r->bem, cfg) != 0)
@@ -272,6 +286,8 @@ int rotor_set_inputs(const pitch_in_t *in)
 {
     if (pitch_validate(in) != 0)
         return -1;
+    if (!within_tables(&g_live.aero_k, &in->target))
+        return -2;
     /* The step interrupt takes the pending input whole; masking it for the
      * copy (21 words) means a newer input simply replaces one not yet
      * taken, also in IC and HOLD, when no step runs to take it. */

@@ -69,7 +69,9 @@ int rotor_ic_scenario(const rotor_config_t *cfg, const scenario_t *sc);
 int rotor_release(const modal_state_t dx[ROTOR_N_BLADES][ROTOR_N_MODES]);
 
 /* Background: new operator/harmonic/external inputs for the next step.
- * Validated first (pitch_validate): -1 and nothing changes if out of range.
+ * Validated first (pitch_validate): -1 and nothing changes if out of range;
+ * -2 and nothing changes if the target tunnel speed and shaft tilt would
+ * take the advancing tip past the section tables (aero_proc_tip_mach).
  * An input not yet taken by a step is replaced by the newer one. */
 int rotor_set_inputs(const pitch_in_t *in);
 /* The inputs last accepted (for read-modify-write from the console). */

@@ -13,9 +13,10 @@
 #define ROTOR_N_MODES MODAL_N_MODES /* 6 per blade: 3 flap, 2 lag, 1 torsion */
 
 /* Rotor speed and step: the one definition of what is allowed (IC, console,
- * protocol). Above 1400 rpm the tip Mach number of the advancing blade
- * leaves the section tables (Ma_x <= 0.90) in forward flight and the IC
- * fails, so the documented range stops there. */
+ * protocol). Near 1500 rpm even the hovering tip reaches the section
+ * tables' Ma_x 0.90, so the range stops at 1400; in forward flight the
+ * bound is lower, (Omega r_9 + |V_x|) / a <= 0.90, and the IC and the
+ * inputs check it (rotor.c, within_tables). */
 #define ROTOR_RPM_MIN 500u
 #define ROTOR_RPM_MAX 1400u
 static inline int rotor_steps_per_rev_valid(unsigned n)
