@@ -29,6 +29,8 @@ int aero_proc_ic(aero_proc_k_t *k, const rotor_config_t *cfg)
         return -1;
     k->blade = b;
     k->airfoil = cfg->airfoil;
+    const aero_axis_t *ax = &cfg->airfoil->ma_x;
+    k->ma_x_last = ax->x0 + (real_t)(ax->n - 1) / ax->inv_dx; /* IC: divide */
     k->on = cfg->aero_on ? RC(1.0) : RC(0.0);
     k->precone = b->precone;
     const real_t a = rsqrt_sqrt(GAMMA_AIR * R_AIR * cfg->temperature);
@@ -108,8 +110,7 @@ real_t aero_proc_tip_mach(const aero_proc_k_t *k, real_t v_x)
 
 real_t aero_proc_mach_limit(const aero_proc_k_t *k)
 {
-    const aero_axis_t *ax = &k->airfoil->ma_x;
-    return ax->x0 + (real_t)(ax->n - 1) / ax->inv_dx; /* background: divide */
+    return k->ma_x_last;
 }
 
 void aero_proc_step(const aero_proc_k_t *k, const aero_in_t *in, aero_out_t *out)

@@ -37,6 +37,7 @@ typedef struct {
     const aero_table_t *airfoil;
     aero_section_k_t section;
     real_t omega_r[ROTOR_N_ELEM]; /* Omega r_e, m/s */
+    real_t ma_x_last;             /* the tables' last Ma_x breakpoint (envelope) */
     real_t twist[ROTOR_N_ELEM];   /* theta_tw (r_e/R - 0.75), rad */
     real_t sin_tw[ROTOR_N_ELEM];  /* sin, cos of twist[e] (IC, exact trig) */
     real_t cos_tw[ROTOR_N_ELEM];
@@ -79,14 +80,14 @@ typedef struct {
  * elastic axis outside the chord). */
 int aero_proc_ic(aero_proc_k_t *k, const rotor_config_t *cfg);
 
-/* The section tables' envelope (background or IC; divides): the chordwise
+/* The section tables' envelope: the chordwise
  * Mach number of the outermost element on the advancing side, (Omega r_9 +
  * |V_x|) / a, for a free stream V_x along the disc (m/s), and the tables'
  * last Ma_x breakpoint. Above it every look-up there is clamped to the
  * table's edge (counted as clamped_ma_x): the loads are no longer the
  * section's, so an operating point beyond it is refused (rotor.c). The
  * elastic lead velocity and U_P sin(theta) move Ma_x by well under the
- * 0.01 table spacing at the default rotor. */
+ * 0.01 table spacing at the default rotor. Background or IC, no divide. */
 real_t aero_proc_tip_mach(const aero_proc_k_t *k, real_t v_x);
 real_t aero_proc_mach_limit(const aero_proc_k_t *k);
 

@@ -10,9 +10,9 @@
 #define PW_SEQ 0      /* u16: the request's sequence number */
 #define PW_ACK_TYPE 2 /* u8: the request's type */
 #define PW_ACK_LEN 3
-#define PW_NAK_TYPE 2 /* u8: the request's type */
-#define PW_NAK_CODE 3 /* u8: PROTO_E_* */
-#define PW_NAK_TEXT 4 /* the reason, text without NUL, to the end */
+#define PW_NAK_TYPE 2       /* u8: the request's type */
+#define PW_NAK_CODE 3       /* u8: PROTO_E_* */
+#define PW_NAK_TEXT 4       /* the reason, text without NUL, to the end */
 #define PW_NAK_TEXT_MAX 200 /* an IC failure names its step and reason */
 
 /* --- HELLO_R --- */

@@ -150,8 +150,17 @@ static void test_rotor_speed_changes_rate_and_status(void **state)
     assert_int_equal(st.rpm, 900);
     assert_int_equal(st.steps_per_rev, 120);
     assert_int_equal(st.rate_hz, 1800); /* 120 x 900 / 60 */
+    /* the top speed: in scenario b's forward flight the advancing tip would
+     * leave the section tables (refused, rolled back), in hover it is in */
+    assert_int_equal(control_set_rotor(ROTOR_RPM_MAX, 60), CONTROL_E_IC_FAILED);
+    assert_non_null(strstr(control_error_text(CONTROL_E_IC_FAILED), "Mach range"));
+    assert_int_equal(status().rpm, 900);
+    assert_int_equal(control_select_scenario(scenario_find("a")), CONTROL_OK);
     assert_int_equal(control_set_rotor(ROTOR_RPM_MAX, 60), CONTROL_OK);
     assert_int_equal(status().rpm, ROTOR_RPM_MAX);
+    assert_int_equal(control_select_scenario(scenario_find("b")), CONTROL_E_IC_FAILED);
+    assert_int_equal(control_set_rotor(1050, 60), CONTROL_OK);
+    assert_int_equal(control_select_scenario(scenario_find("b")), CONTROL_OK);
     assert_int_equal(control_set_rotor(1050, 60), CONTROL_OK);
     assert_int_equal(status().rate_hz, 1050);
     /* not outside IC */

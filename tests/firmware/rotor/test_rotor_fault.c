@@ -145,12 +145,18 @@ static void test_table_clamps_are_counted(void **state)
     assert_int_equal(s.lookups, 5 * ROTOR_N_BLADES * ROTOR_N_ELEM);
     assert_int_equal(s.sat_x, 0);
     assert_int_equal(s.sat_z, 0);
-    /* the same table declared to cover Ma_x from -0.55 to 0.50 (first
-     * breakpoint moved down by 0.40): in hover the two outer elements
-     * (Ma_x about 0.59 and 0.63, see docs/AERO.md) lie beyond it */
+    /* the same table declared to cover Ma_z from +0.15 up (first
+     * breakpoint moved up by 0.25): in hover at 6 deg the elements' normal
+     * Mach numbers stay about 0.08 whatever the shifted coefficients, below
+     * it, so every look-up is clamped to that edge and counted (a smaller
+     * shift moves the equilibrium with the coefficients and leaves no
+     * element beyond). (Ma_x would
+     * do as well, but an IC whose advancing tip passes the tables' Ma_x
+     * range is now refused - the envelope, test_rotor_ic_failure; the Ma_x
+     * flag itself is tested at the look-up, test_aero_edges.) */
     static aero_table_t shifted;
     shifted = aero_naca23012;
-    shifted.ma_x.x0 -= (real_t)0.40;
+    shifted.ma_z.x0 += (real_t)0.25;
     cfg.airfoil = &shifted;
     assert_int_equal(rotor_ic(&cfg, &(pitch_in_t){ .target = { 0, 0, (real_t)(6 * DEG_D), 0, 0 } }),
                      0);
@@ -158,14 +164,17 @@ static void test_table_clamps_are_counted(void **state)
     s = rotor_saturation();
     const aero_out_t *a = rotor_aero_out();
     uint32_t beyond = 0;
-    const real_t last = shifted.ma_x.x0 + (real_t)(shifted.ma_x.n - 1) / shifted.ma_x.inv_dx;
+    const real_t first = shifted.ma_z.x0;
+    const real_t last = shifted.ma_z.x0 + (real_t)(shifted.ma_z.n - 1) / shifted.ma_z.inv_dx;
     for (int bl = 0; bl < ROTOR_N_BLADES; bl++)
         for (int e = 0; e < ROTOR_N_ELEM; e++)
-            beyond += a->ma_x[bl][e] > last;
+            beyond += a->ma_z[bl][e] < first || a->ma_z[bl][e] > last;
+    print_message("elements beyond the shifted Ma_z range: %u of %d\n", (unsigned)beyond,
+                  ROTOR_N_BLADES * ROTOR_N_ELEM);
     assert_true(beyond > 0);
     assert_int_equal(s.lookups, 10 * ROTOR_N_BLADES * ROTOR_N_ELEM);
-    assert_int_equal(s.sat_x, 10 * beyond); /* steady hover: the same elements every step */
-    assert_int_equal(s.sat_z, 0);
+    assert_int_equal(s.sat_z, 10 * beyond); /* steady hover: the same elements every step */
+    assert_int_equal(s.sat_x, 0);
 }
 
 int main(void)
