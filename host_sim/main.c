@@ -9,9 +9,24 @@
  *            [--trim thrust=N[,moments|,flap|,fx=F][,settle=R][,ramp=R][,avg=R][,avg-fine=R][,iter=N]
  *                   [,tol-thrust=FRAC][,tol-moment=NM][,tol-flap=DEG][,tol-fx=N]]
  *
- * --batch     steps back to back, as fast as the host goes (default)
+ * --batch     steps back to back, as fast as the host goes (default, except
+ *             with --tcp)
  * --realtime  one step per period on absolute deadlines; SCHED_FIFO and
- *             mlockall when permitted
+ *             mlockall when permitted (one line at start says whether each
+ *             was granted)
+ * --steps, --seconds, --revs  the run's length (default one second of
+ *             steps; with --tcp: until stopped)
+ * --tcp       the console on a TCP server on 127.0.0.1:PORT, real time by
+ *             default, running until SIGINT/SIGTERM (or for the length
+ *             given) whether or not a client is connected. One client at a
+ *             time; a second one gets "rtrotor: busy: another client
+ *             (ADDR:PORT) is connected" and is closed; stderr says who
+ *             connected and who left. A new client finds the text console
+ *             on a clean line (app_uart_reset: binary protocol, telemetry,
+ *             lock-step and text stream off) and the model as the last one
+ *             left it (mode, configuration, inputs, trim); what the model
+ *             printed while nobody was connected is gone. With --batch
+ *             host_sim waits for the first client before it steps.
  * --scenario  the test case the IC starts from (rotor/scenario.h; default b)
  * --csv       every step's sensor record, one row per step, catalog names as
  *             the header (9 significant digits; 17 in the reference build)
@@ -32,10 +47,19 @@
  * anything else is an error (exit status 2).
  * The console (the same commands as on the target) is on stdin/stdout, or
  * on a TCP socket on 127.0.0.1. At the end the per-step budget and the
- * overrun statistics are printed.
+ * overrun statistics are printed: overruns (the model's step took longer
+ * than its period) and, in real time, missed host deadlines (the step
+ * fitted in its period but started too late to end by the next deadline:
+ * the host woke it late, or a long background pass delayed it).
+ * SIGINT or SIGTERM ends the run after the step and background pass under
+ * way: the CSV has whole rows only, the statistics are printed, and the
+ * exit status is the usual one (0, or 3 for an unconverged --trim). A
+ * second signal kills at once.
  */
 #include <libgen.h>
+#include <limits.h>
 #include <math.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -81,10 +105,16 @@ static void print_trim_progress(void)
     fprintf(stderr, " deg  %s\n", st.message);
 }
 
-/* The background pass of host_sim: the firmware's own (with the trim), then a
+/* The background pass of host_sim: a new TCP client (or one gone) gets a
+ * clean line first, then the firmware's own pass (with the trim), then a
  * CSV row for each new sensor record. */
 static void background(void)
 {
+    static uint32_t peer_changes;
+    if (bsp_host_uart_peer_changes() != peer_changes) {
+        peer_changes = bsp_host_uart_peer_changes();
+        app_uart_reset();
+    }
     app_poll(); /* runs trim_poll() too */
     if (g_trim_on && g_trim_verbose)
         print_trim_progress();
@@ -301,6 +331,11 @@ static int print_trim(void)
     return st.state == TRIM_CONVERGED ? 0 : 3;
 }
 
+static double pct(uint64_t part, uint64_t whole)
+{
+    return whole ? 100.0 * (double)part / (double)whole : 0.0;
+}
+
 static void print_budget(const bsp_host_timing_t *t, int realtime)
 {
     control_status_t st;
@@ -321,19 +356,27 @@ static void print_budget(const bsp_host_timing_t *t, int realtime)
         printf("host_sim: stage %-8s min %u mean %.1f max %u %s\n", st.stages[i].name,
                (unsigned)s.stage[i].min, (double)s.stage[i].sum / (double)s.steps,
                (unsigned)s.stage[i].max, bsp_timebase_unit());
-    printf("host_sim: overruns %llu (%.4f%% of steps), mean overrun %.3f%%, max overrun %.3f%% of "
-           "the period\n",
-           (unsigned long long)s.overruns, sum.overrun_frac_ppm / 1e4, sum.overrun_mean_ppm / 1e4,
-           sum.overrun_max_ppm / 1e4);
-    if (realtime)
-        printf("host_sim: wake-up after deadline mean %.1f us max %.1f us; deadlines missed %llu\n",
-               (double)t->late_sum_ns / 1e3 / (double)s.steps, (double)t->late_max_ns / 1e3,
-               (unsigned long long)t->missed);
+    printf("host_sim: overruns (the model's step took longer than its period) %llu of %llu steps "
+           "(%.4f%%), mean overrun %.3f%%, max overrun %.3f%% of the period\n",
+           (unsigned long long)s.overruns, (unsigned long long)s.steps, sum.overrun_frac_ppm / 1e4,
+           sum.overrun_mean_ppm / 1e4, sum.overrun_max_ppm / 1e4);
+    if (!realtime)
+        return;
+    printf("host_sim: missed host deadlines (the step fitted in its period but started too late to "
+           "end by the next deadline: the host woke it late, or the background pass before it ran "
+           "past its deadline) %llu of %llu ticks (%.4f%%), %llu of them after a long background "
+           "pass\n",
+           (unsigned long long)t->missed, (unsigned long long)t->ticks, pct(t->missed, t->ticks),
+           (unsigned long long)t->missed_behind);
+    printf("host_sim: step start after its deadline mean %.1f us, max %.1f us\n",
+           t->ticks ? (double)t->late_sum_ns / 1e3 / (double)t->ticks : 0.0,
+           (double)t->late_max_ns / 1e3);
 }
 
 int main(int argc, char **argv)
 {
     bsp_host_mode_t mode = BSP_HOST_BATCH;
+    int mode_given = 0;
     unsigned long steps = 0, seconds = 0, revs = 0, port = 0, spr = 60;
     int tsc = 0, quiet = 0;
     const char *csv = NULL, *scenario = CONTROL_DEFAULT_SCENARIO;
@@ -344,8 +387,10 @@ int main(int argc, char **argv)
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
         if (!strcmp(a, "--batch")) {
             mode = BSP_HOST_BATCH;
+            mode_given = 1;
         } else if (!strcmp(a, "--realtime")) {
             mode = BSP_HOST_REALTIME;
+            mode_given = 1;
         } else if (!strcmp(a, "--steps")) {
             steps = parse_ul(a, v, 1, 4000000000ul);
             i++;
@@ -462,10 +507,16 @@ int main(int argc, char **argv)
     /* the step timer at the model's rate: N steps per revolution */
     const double rate_d = (double)spr * (double)cfg.omega / 6.283185307179586;
     const unsigned long rate = (unsigned long)(rate_d + 0.5);
+    /* --tcp: a server, in real time unless --batch is given, until stopped
+     * unless a length is given */
+    if (port && !mode_given)
+        mode = BSP_HOST_REALTIME;
     if (revs)
         steps = revs * spr;
+    else if (seconds)
+        steps = seconds * rate;
     else if (!steps)
-        steps = (seconds ? seconds : 1) * rate;
+        steps = port ? ULONG_MAX : rate; /* stdin/stdout: one second */
     if (csv) {
         g_csv = fopen(csv, "w");
         if (g_csv == NULL) {
@@ -487,6 +538,7 @@ int main(int argc, char **argv)
                 (double)op->theta_1c * DEG_PER_RAD, (double)op->theta_1s * DEG_PER_RAD);
 
     bsp_init();
+    bsp_host_stop_on_signals();
     if (tsc)
         (void)bsp_host_use_tsc();
     if (port && bsp_host_uart_tcp((uint16_t)port) != 0)
@@ -508,10 +560,16 @@ int main(int argc, char **argv)
         g_trim_on = 1;
         g_trim_verbose = !quiet;
     }
-    bsp_host_timing_t timing;
-    bsp_host_run(mode, steps, background, &timing);
+    bsp_host_timing_t timing = { 0 };
+    /* batch over TCP: as fast as the client reads, so not before it is there */
+    if (!(port && mode == BSP_HOST_BATCH && bsp_host_uart_wait_client() != 0))
+        bsp_host_run(mode, steps, background, &timing);
     if (g_csv)
-        fclose(g_csv);
+        fclose(g_csv); /* whole rows only: a stop comes between passes */
+    const int sig = bsp_host_stop_signal();
+    if (sig)
+        fprintf(stderr, "host_sim: stopped by %s after %llu ticks\n",
+                sig == SIGINT ? "SIGINT" : "SIGTERM", (unsigned long long)timing.ticks);
     print_budget(&timing, mode == BSP_HOST_REALTIME);
     return trim_spec ? print_trim() : 0;
 }

@@ -5,13 +5,16 @@
  * thread, between passes of the background loop, so the critical sections
  * of bsp.h have nothing to exclude. In real-time mode each tick waits for
  * an absolute deadline (clock_nanosleep, TIMER_ABSTIME), so a late step
- * does not shift the ones after it.
+ * does not shift the ones after it. The UART is stdin/stdout or a TCP
+ * server (one client at a time, accepted between steps, bsp_host.h).
  */
 #include "bsp.h"
 #include "bsp_host.h"
 #include "core/pacer.h"
 
+#include <arpa/inet.h>
 #include <errno.h>
+#include <fcntl.h>
 #include <netinet/in.h>
 #include <poll.h>
 #include <signal.h>
@@ -20,6 +23,7 @@
 #include <string.h>
 #include <sys/mman.h>
 #include <sys/socket.h>
+#include <sys/stat.h>
 #include <sched.h>
 #include <time.h>
 #include <unistd.h>
@@ -123,68 +127,146 @@ void bsp_step_timer_stop(void)
 
 int bsp_host_realtime_setup(void)
 {
-    int ok = 1;
+    int granted = 0;
     struct sched_param sp = { .sched_priority = 80 };
-    if (sched_setscheduler(0, SCHED_FIFO, &sp) != 0)
-        ok = 0;
-    if (mlockall(MCL_CURRENT | MCL_FUTURE) != 0)
-        ok = 0;
-    if (!ok)
-        fprintf(stderr, "host_sim: warning: no SCHED_FIFO/mlockall (%s): timing is best effort\n",
+    if (sched_setscheduler(0, SCHED_FIFO, &sp) == 0) {
+        granted |= BSP_HOST_RT_FIFO;
+        fprintf(stderr, "host_sim: real time: SCHED_FIFO priority 80 granted\n");
+    } else {
+        fprintf(stderr,
+                "host_sim: real time: SCHED_FIFO refused (%s): other processes may run "
+                "before a due step (missed host deadlines)\n",
                 strerror(errno));
-    return ok;
-}
-
-static void ts_add_ns(struct timespec *t, uint64_t ns)
-{
-    uint64_t n = (uint64_t)t->tv_nsec + ns;
-    t->tv_sec += (time_t)(n / 1000000000u);
-    t->tv_nsec = (long)(n % 1000000000u);
-}
-
-static uint64_t ts_ns(const struct timespec *t)
-{
-    return (uint64_t)t->tv_sec * 1000000000u + (uint64_t)t->tv_nsec;
-}
-
-void bsp_host_run(bsp_host_mode_t mode, uint64_t steps, void (*background)(void),
-                  bsp_host_timing_t *timing)
-{
-    memset(timing, 0, sizeof *timing);
-    struct timespec next;
-    clock_gettime(CLOCK_MONOTONIC, &next);
-    /* exact mean period in whole ns, as on the target (core/pacer.h) */
-    pacer_t pacer;
-    if (pacer_init(&pacer, 1000000000u, g_rate) != 0)
-        return;
-    for (uint64_t i = 0; i < steps && g_tick != NULL; i++) {
-        if (mode == BSP_HOST_REALTIME) {
-            ts_add_ns(&next, pacer_next(&pacer));
-            if (mono_ns() > ts_ns(&next))
-                timing->missed++;
-            else
-                while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, NULL) == EINTR) {
-                }
-            const uint64_t late = mono_ns() - ts_ns(&next);
-            timing->late_sum_ns += late;
-            if (late > timing->late_max_ns)
-                timing->late_max_ns = late;
-        }
-        g_tick();
-        if (background)
-            background();
     }
+    if (mlockall(MCL_CURRENT | MCL_FUTURE) == 0) {
+        granted |= BSP_HOST_RT_MLOCK;
+        fprintf(stderr, "host_sim: real time: mlockall granted (no page faults in a step)\n");
+    } else {
+        fprintf(stderr,
+                "host_sim: real time: mlockall refused (%s): a page fault may delay a step\n",
+                strerror(errno));
+    }
+    if (granted != (BSP_HOST_RT_FIFO | BSP_HOST_RT_MLOCK))
+        fprintf(stderr, "host_sim: real time: timing is best effort\n");
+    return granted;
 }
 
-void bsp_host_uart_fds(int in_fd, int out_fd)
+/* ---------------------------------------------------------------------- */
+/* Stop on SIGINT/SIGTERM: the handler sets a flag, nothing else. */
+
+static volatile sig_atomic_t g_stop_sig;
+
+static void on_stop(int sig)
 {
-    g_in_fd = in_fd;
-    g_out_fd = out_fd;
+    if (g_stop_sig != 0) {
+        /* a second signal: the default action, at once */
+        signal(sig, SIG_DFL);
+        raise(sig);
+        return;
+    }
+    g_stop_sig = sig;
+}
+
+void bsp_host_stop_on_signals(void)
+{
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_stop;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = 0; /* no SA_RESTART: a blocked write or sleep returns EINTR */
+    /* a SIGINT ignored from the start (a background job of a
+     * non-interactive shell) stays ignored, as for any program */
+    struct sigaction old;
+    if (sigaction(SIGINT, NULL, &old) == 0 && old.sa_handler != SIG_IGN)
+        sigaction(SIGINT, &sa, NULL);
+    sigaction(SIGTERM, &sa, NULL);
+}
+
+int bsp_host_stop_signal(void)
+{
+    return (int)g_stop_sig;
+}
+
+/* ---------------------------------------------------------------------- */
+/* The line as a TCP server: one client at a time. */
+
+static int g_listen = -1; /* listening socket; -1: the line is stdin/stdout */
+static int g_client = -1; /* the connected client, or -1 */
+static char g_client_name[48];
+static uint32_t g_peer_changes;
+
+static void addr_name(const struct sockaddr_in *a, char *out, size_t n)
+{
+    char ip[INET_ADDRSTRLEN] = "?";
+    (void)inet_ntop(AF_INET, &a->sin_addr, ip, sizeof ip);
+    snprintf(out, n, "%s:%u", ip, (unsigned)ntohs(a->sin_port));
+}
+
+static void client_left(const char *why)
+{
+    fprintf(stderr, "host_sim: client %s left%s\n", g_client_name, why);
+    close(g_client);
+    g_client = -1;
+    g_in_fd = g_out_fd = -1;
+    g_peer_changes++;
+}
+
+/* The client has closed its end and everything it sent has been read. */
+static int client_gone(void)
+{
+    char b;
+    const ssize_t r = recv(g_client, &b, 1, MSG_PEEK | MSG_DONTWAIT);
+    return r == 0 || (r < 0 && errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR);
+}
+
+static void refuse(int c, const char *name)
+{
+    char msg[96];
+    const int n = snprintf(msg, sizeof msg, "rtrotor: busy: another client (%s) is connected\r\n",
+                           g_client_name);
+    if (n > 0)
+        (void)send(c, msg, (size_t)n, MSG_DONTWAIT | MSG_NOSIGNAL);
+    shutdown(c, SHUT_WR);
+    /* read what it may have sent, so that close() ends with FIN, not RST,
+     * and the client gets the line */
+    char junk[256];
+    while (recv(c, junk, sizeof junk, MSG_DONTWAIT) > 0) {
+    }
+    close(c);
+    fprintf(stderr, "host_sim: refused %s: busy (%s is connected)\n", name, g_client_name);
+}
+
+/* Between steps: accept a waiting client, or refuse it while another one
+ * is connected (unless that one has just gone: then it is let go first). */
+static void line_poll(void)
+{
+    if (g_listen < 0)
+        return;
+    for (;;) {
+        struct sockaddr_in a = { .sin_family = AF_INET };
+        socklen_t al = sizeof a;
+        const int c = accept(g_listen, (struct sockaddr *)&a, &al);
+        if (c < 0)
+            return; /* EAGAIN: nobody waiting */
+        char name[sizeof g_client_name];
+        addr_name(&a, name, sizeof name);
+        if (g_client >= 0 && client_gone())
+            client_left("");
+        if (g_client >= 0) {
+            refuse(c, name);
+            continue;
+        }
+        g_client = c;
+        g_in_fd = g_out_fd = c;
+        memcpy(g_client_name, name, sizeof name);
+        g_peer_changes++;
+        fprintf(stderr, "host_sim: client %s connected\n", g_client_name);
+    }
 }
 
 int bsp_host_uart_tcp(uint16_t port)
 {
-    int ls = socket(AF_INET, SOCK_STREAM, 0);
+    int ls = socket(AF_INET, SOCK_STREAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
     if (ls < 0) {
         perror("host_sim: socket");
         return -1;
@@ -194,32 +276,135 @@ int bsp_host_uart_tcp(uint16_t port)
     struct sockaddr_in a = { .sin_family = AF_INET,
                              .sin_port = htons(port),
                              .sin_addr.s_addr = htonl(INADDR_LOOPBACK) };
-    if (bind(ls, (struct sockaddr *)&a, sizeof a) != 0 || listen(ls, 1) != 0) {
-        perror("host_sim: bind/listen");
+    if (bind(ls, (struct sockaddr *)&a, sizeof a) != 0 || listen(ls, 4) != 0) {
+        fprintf(stderr, "host_sim: 127.0.0.1:%u: bind/listen: %s\n", (unsigned)port,
+                strerror(errno));
         close(ls);
         return -1;
     }
-    fprintf(stderr, "host_sim: waiting for a client on 127.0.0.1:%u\n", (unsigned)port);
-    int c = accept(ls, NULL, NULL);
-    close(ls);
-    if (c < 0) {
-        perror("host_sim: accept");
-        return -1;
-    }
-    g_in_fd = g_out_fd = c;
+    g_listen = ls;
+    g_in_fd = g_out_fd = -1; /* nobody yet */
+    fprintf(stderr, "host_sim: listening on 127.0.0.1:%u (one client at a time)\n", (unsigned)port);
     return 0;
+}
+
+int bsp_host_uart_wait_client(void)
+{
+    fprintf(stderr, "host_sim: waiting for a client before the first step\n");
+    while (g_client < 0) {
+        if (g_stop_sig)
+            return -1;
+        struct pollfd pfd = { .fd = g_listen, .events = POLLIN };
+        (void)poll(&pfd, 1, 200);
+        line_poll();
+    }
+    return 0;
+}
+
+uint32_t bsp_host_uart_peer_changes(void)
+{
+    return g_peer_changes;
+}
+
+/* Stopping: the line's output must not hold up the exit (a pipe or socket
+ * whose reader now only waits for this process to end, e.g. a client that
+ * sent SIGTERM): what does not fit is dropped. A terminal or a file is left
+ * as it is (others share it, and it does not block for long). */
+static void line_nonblocking(void)
+{
+    static int done_fd = -1;
+    struct stat st;
+    if (g_out_fd < 0 || g_out_fd == done_fd || fstat(g_out_fd, &st) != 0 ||
+        !(S_ISFIFO(st.st_mode) || S_ISSOCK(st.st_mode)))
+        return;
+    const int fl = fcntl(g_out_fd, F_GETFL);
+    if (fl >= 0)
+        (void)fcntl(g_out_fd, F_SETFL, fl | O_NONBLOCK);
+    done_fd = g_out_fd;
+}
+
+/* ---------------------------------------------------------------------- */
+/* The loop: the step timer and its interrupt. */
+
+static void sleep_until(uint64_t t_ns)
+{
+    const struct timespec t = { .tv_sec = (time_t)(t_ns / 1000000000u),
+                                .tv_nsec = (long)(t_ns % 1000000000u) };
+    while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &t, NULL) == EINTR && !g_stop_sig) {
+    }
+}
+
+void bsp_host_run(bsp_host_mode_t mode, uint64_t steps, void (*background)(void),
+                  bsp_host_timing_t *timing)
+{
+    memset(timing, 0, sizeof *timing);
+    /* exact mean period in whole ns, as on the target (core/pacer.h) */
+    pacer_t pacer;
+    if (pacer_init(&pacer, 1000000000u, g_rate) != 0)
+        return;
+    const int rt = mode == BSP_HOST_REALTIME;
+    uint64_t due = mono_ns() + pacer_next(&pacer); /* this step's deadline */
+    uint64_t due_next = due + pacer_next(&pacer);  /* its result's: the next step's */
+    for (uint64_t i = 0; i < steps && g_tick != NULL && !g_stop_sig; i++) {
+        int behind = 0;
+        if (rt) {
+            if (mono_ns() >= due)
+                behind = 1; /* the last pass ran into this period */
+            else
+                sleep_until(due);
+            if (g_stop_sig)
+                break; /* no step begun */
+        }
+        const uint64_t t0 = mono_ns();
+        g_tick();
+        const uint64_t t1 = mono_ns();
+        timing->ticks++;
+        if (rt) {
+            const uint64_t late = t0 > due ? t0 - due : 0;
+            timing->late_sum_ns += late;
+            if (late > timing->late_max_ns)
+                timing->late_max_ns = late;
+            if (t1 > due_next && t1 - t0 <= due_next - due) {
+                timing->missed++;
+                timing->missed_behind += (uint64_t)behind;
+            }
+            due = due_next;
+            due_next += pacer_next(&pacer);
+        }
+        line_poll();
+        if (background)
+            background();
+    }
+    if (g_stop_sig)
+        line_nonblocking(); /* what host_sim prints at the end, too */
+}
+
+void bsp_host_uart_fds(int in_fd, int out_fd)
+{
+    g_in_fd = in_fd;
+    g_out_fd = out_fd;
 }
 
 size_t bsp_uart_write(const void *buf, size_t n)
 {
     const char *p = buf;
     size_t done = 0;
-    while (done < n) {
+    if (g_stop_sig)
+        line_nonblocking();
+    while (done < n && g_out_fd >= 0) {
         ssize_t w = write(g_out_fd, p + done, n - done);
-        if (w < 0 && errno == EINTR)
+        if (w < 0 && errno == EINTR) {
+            if (g_stop_sig)
+                break; /* stopping: the rest is dropped */
             continue;
-        if (w <= 0)
-            return n; /* peer gone: output is discarded, as a cut UART line would */
+        }
+        if (w < 0 && (errno == EAGAIN || errno == EWOULDBLOCK))
+            break; /* stopping, and nobody reads: dropped */
+        if (w <= 0) {
+            if (g_client >= 0 && g_out_fd == g_client)
+                client_left(" (write failed)");
+            break; /* peer gone: output is discarded, as a cut UART line would */
+        }
         done += (size_t)w;
     }
     return n;
@@ -227,12 +412,19 @@ size_t bsp_uart_write(const void *buf, size_t n)
 
 size_t bsp_uart_read(void *buf, size_t n)
 {
+    if (g_in_fd < 0)
+        return 0;
     struct pollfd pfd = { .fd = g_in_fd, .events = POLLIN };
-    if (poll(&pfd, 1, 0) <= 0 || !(pfd.revents & (POLLIN | POLLHUP)))
+    if (poll(&pfd, 1, 0) <= 0 || !(pfd.revents & (POLLIN | POLLHUP | POLLERR)))
         return 0;
     ssize_t r = read(g_in_fd, buf, n);
+    if (r < 0 && (errno == EINTR || errno == EAGAIN))
+        return 0;
     if (r <= 0) {
-        g_in_fd = -1; /* EOF: no more input (poll on -1 reports nothing) */
+        if (g_client >= 0 && g_in_fd == g_client)
+            client_left("");
+        else
+            g_in_fd = -1; /* EOF on stdin: no more input */
         return 0;
     }
     return (size_t)r;

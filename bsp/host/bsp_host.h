@@ -1,5 +1,6 @@
 /* bsp_host.h - what the host shim adds to bsp.h: the loop that plays the
- * part of the step timer and its interrupt. */
+ * part of the step timer and its interrupt, the line (stdin/stdout or a TCP
+ * server), and a stop on SIGINT/SIGTERM. */
 #ifndef RTROTOR_BSP_HOST_H
 #define RTROTOR_BSP_HOST_H
 
@@ -10,9 +11,22 @@ typedef enum {
     BSP_HOST_REALTIME, /* one step per period, absolute deadlines */
 } bsp_host_mode_t;
 
-/* UART: stdin/stdout (default) or a TCP listener on 127.0.0.1:port that
- * accepts one client. Returns 0 or -1 with a message on stderr. */
+/* UART: stdin/stdout (default) or a TCP server on 127.0.0.1:port, one
+ * client at a time. The listener is opened here and never blocks: the loop
+ * of bsp_host_run() accepts a client between steps, says on stderr who
+ * connected and who left (address:port), and answers a second client
+ * while one is connected with one line, "rtrotor: busy: another client
+ * (ADDR:PORT) is connected", and closes it. While nobody is connected the
+ * UART's output is discarded and its input is empty. Returns 0 or -1 with
+ * a message on stderr. */
 int bsp_host_uart_tcp(uint16_t port);
+/* TCP: wait until the first client has connected (a batch run that should
+ * not step before anyone listens). 0, or -1 if a stop signal came first. */
+int bsp_host_uart_wait_client(void);
+/* TCP: how many times a client connected or left since the start. The
+ * application compares it between background passes to reset what a
+ * client set up on the line (app_uart_reset) before a new one is read. */
+uint32_t bsp_host_uart_peer_changes(void);
 
 /* UART on the given file descriptors (tests use a pipe or socketpair). */
 void bsp_host_uart_fds(int in_fd, int out_fd);
@@ -21,18 +35,46 @@ void bsp_host_uart_fds(int in_fd, int out_fd);
  * calibrated against CLOCK_MONOTONIC over 50 ms at start). 0 or -1. */
 int bsp_host_use_tsc(void);
 
-/* Real-time set-up: SCHED_FIFO and mlockall when permitted; otherwise one
- * warning line on stderr. Returns 1 if both were granted. */
+/* Real-time set-up: SCHED_FIFO and mlockall, each when permitted; one line
+ * on stderr for each saying whether it was granted (and if not, why and
+ * what that costs). Returns BSP_HOST_RT_FIFO | BSP_HOST_RT_MLOCK as
+ * granted. */
+enum { BSP_HOST_RT_FIFO = 1, BSP_HOST_RT_MLOCK = 2 };
 int bsp_host_realtime_setup(void);
 
+/* SIGINT and SIGTERM end bsp_host_run() after the step and background pass
+ * under way (the handler only sets a flag); a blocked UART write gives up.
+ * A second signal ends the process at once (the default action). A SIGINT
+ * ignored from the start (a background job of a non-interactive shell)
+ * stays ignored. */
+void bsp_host_stop_on_signals(void);
+/* The signal that stopped the run, or 0. */
+int bsp_host_stop_signal(void);
+
+/* Real-time accounting of the host's side. A step is due at its deadline
+ * and its result at the next one. Model overruns (the step's own time over
+ * a period) are the executive's count (exec_stats_t.overruns); here:
+ *   missed: steps whose own time fitted in the period but which ended
+ *           after the next deadline because they started late - the host
+ *           woke the process late (scheduling, timer slack) or the
+ *           background pass before the step was still running at its
+ *           deadline (host_sim has one thread: on the target the step
+ *           interrupt would have preempted it);
+ *   missed_behind: those of `missed` where the loop came to the deadline
+ *           already past (the second cause);
+ *   late_*: how long after its deadline each step started. */
 typedef struct {
-    uint64_t missed;      /* real time: deadlines already past when the loop got there */
-    uint64_t late_max_ns; /* real time: latest wake-up after its deadline */
+    uint64_t ticks; /* timer ticks run */
+    uint64_t missed;
+    uint64_t missed_behind;
+    uint64_t late_max_ns;
     uint64_t late_sum_ns;
 } bsp_host_timing_t;
 
-/* Run `steps` timer ticks (each calls the tick function given to
- * bsp_step_timer_start, then background(), the background loop pass). */
+/* Run up to `steps` timer ticks (each calls the tick function given to
+ * bsp_step_timer_start, then accepts or drops a TCP client, then calls
+ * background(), the background loop pass); fewer if a stop signal came
+ * (bsp_host_stop_signal) or the step timer was stopped. */
 void bsp_host_run(bsp_host_mode_t mode, uint64_t steps, void (*background)(void),
                   bsp_host_timing_t *timing);
 

@@ -47,6 +47,15 @@ static void owner_changed(void)
         proto_enter();
 }
 
+void app_uart_reset(void)
+{
+    proto_telem_reset();
+    control_set_uart_owner(UART_OWNER_TEXT);
+    owner_changed();
+    stream_reset();
+    console_reset();
+}
+
 /* The UART's bytes go to the text console or to the binary protocol;
  * either may hand the rest of a read over to the other when it switches. */
 void app_poll(void)

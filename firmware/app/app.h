@@ -18,4 +18,13 @@ void app_poll(void);
 /* The step interrupt's entry point. */
 void app_tick(void);
 
+/* The far end of the UART has changed (host_sim --tcp: a client left or a
+ * new one connected; a target's UART has no such event). What a client set
+ * up on the line is undone, as the protocol's TEXT_MODE does and more: the
+ * UART back to the text console, telemetry, snapshot and the lock-step link
+ * off, the text stream stopped and its queued records dropped, a partial
+ * console line dropped. The model's own state (mode, configuration,
+ * operator inputs, trim, report on/off) is kept. Background only. */
+void app_uart_reset(void);
+
 #endif

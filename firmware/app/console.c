@@ -459,6 +459,13 @@ void console_execute(char *line)
     reply_error("unknown command or wrong arguments (try help)");
 }
 
+void console_reset(void)
+{
+    g_len = 0;
+    g_overlong = 0;
+    g_bad_char = 0;
+}
+
 size_t console_feed(const char *bytes, size_t n)
 {
     for (size_t i = 0; i < n; i++) {

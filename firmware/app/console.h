@@ -20,6 +20,9 @@
  * protocol, which then owns the rest. */
 size_t console_feed(const char *bytes, size_t n);
 
+/* Forget a partial line (a new peer on the line: app_uart_reset). */
+void console_reset(void);
+
 /* Execute one command line (NUL-terminated, no line ending). */
 void console_execute(char *line);
 

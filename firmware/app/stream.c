@@ -2,6 +2,7 @@
 #include "app/stream.h"
 
 #include "app/textio.h"
+#include "core/barrier.h"
 #include "core/fmt.h"
 #include "core/spsc.h"
 #include "rotor/rotor.h"
@@ -38,6 +39,14 @@ void stream_start(uint32_t decimation, uint32_t count)
 void stream_stop(void)
 {
     decim_set(&g_decim, 0);
+}
+
+void stream_reset(void)
+{
+    decim_set(&g_decim, 0); /* the interrupt stops publishing first */
+    compiler_barrier();
+    g_bounded = 0;
+    spsc_discard(&g_ring);
 }
 
 uint32_t stream_dropped(void)

@@ -25,6 +25,9 @@
  * records then stop (0: until stream_stop()). */
 void stream_start(uint32_t decimation, uint32_t count);
 void stream_stop(void);
+/* Stop and forget: records not yet sent are dropped, no end line (a new
+ * peer on the line: app_uart_reset). */
+void stream_reset(void);
 /* Records dropped because the ring was full. */
 uint32_t stream_dropped(void);
 
