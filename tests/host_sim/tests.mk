@@ -1,5 +1,21 @@
 # host_sim: command line (test_cli.sh), the --tcp server (test_tcp_server.sh),
 # --realtime's stop on SIGINT/SIGTERM and its timing summary
-# (test_realtime_stop.sh).
+# (test_realtime_stop.sh), configuration changes over the binary protocol
+# (test_proto_config, against host_sim and soft_blade_sim).
 TEST_SCRIPTS += tests/host_sim/test_cli.sh tests/host_sim/test_tcp_server.sh \
                 tests/host_sim/test_realtime_stop.sh
+
+# The application on the host shim with a blade that has no equilibrium
+# below 700 rpm: an IC that fails for a legal rotor speed.
+SOFT_BLADE_SIM := $(TEST_DIR)/host_sim/soft_blade_sim
+$(SOFT_BLADE_SIM): $(patsubst %.c,$(SIM_DIR)/%.o,$(FW_SRCS) $(HOST_BSP_SRCS) tests/host_sim/soft_blade_sim.c)
+	@mkdir -p $(dir $@)
+	@echo "  LD [sim] $@"
+	$(Q)$(HOST_CC) $^ -lm -o $@
+all: $(SOFT_BLADE_SIM)
+
+PROTO_CONFIG := $(TEST_DIR)/host_sim/test_proto_config
+$(PROTO_CONFIG): tests/host_sim/test_proto_config.c $(PROTO_CLIENT_DEPS)
+	@mkdir -p $(dir $@)
+	$(HOST_CC) $(HOST_CFLAGS) -Itools tests/host_sim/test_proto_config.c $(PROTO_CLIENT_SRCS) $(CMOCKA_LIBS) -lm -o $@
+TEST_BINS += $(PROTO_CONFIG)
