@@ -54,7 +54,8 @@
  * SIGINT or SIGTERM ends the run after the step and background pass under
  * way: the CSV has whole rows only, the statistics are printed, and the
  * exit status is the usual one (0, or 3 for an unconverged --trim). A
- * second signal kills at once.
+ * second signal kills at once. A SIGINT ignored at start (a background job
+ * of a script) stays ignored: SIGTERM then.
  */
 #include <libgen.h>
 #include <limits.h>
@@ -362,12 +363,12 @@ static void print_budget(const bsp_host_timing_t *t, int realtime)
            sum.overrun_mean_ppm / 1e4, sum.overrun_max_ppm / 1e4);
     if (!realtime)
         return;
-    printf("host_sim: missed host deadlines (the step fitted in its period but started too late to "
-           "end by the next deadline: the host woke it late, or the background pass before it ran "
-           "past its deadline) %llu of %llu ticks (%.4f%%), %llu of them after a long background "
-           "pass\n",
+    printf("host_sim: missed host deadlines (the step fitted in its period but the host started "
+           "it too late to end by the next deadline) %llu of %llu ticks (%.4f%%): %llu behind a "
+           "long background pass, %llu woken late\n",
            (unsigned long long)t->missed, (unsigned long long)t->ticks, pct(t->missed, t->ticks),
-           (unsigned long long)t->missed_behind);
+           (unsigned long long)t->missed_behind,
+           (unsigned long long)(t->missed - t->missed_behind));
     printf("host_sim: step start after its deadline mean %.1f us, max %.1f us\n",
            t->ticks ? (double)t->late_sum_ns / 1e3 / (double)t->ticks : 0.0,
            (double)t->late_max_ns / 1e3);
