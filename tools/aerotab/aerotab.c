@@ -6,15 +6,24 @@
  *   aerotab --study                             interpolation-error study
  *   aerotab [--nx N] [--nz N] --plot-data FILE  c_z(Ma_z) curves for gnuplot
  *   aerotab --polar FILE                        c_l, c_d, c_m(alpha) at several M
- *   --linear A (before the outputs)             linear-lift validation section instead:
+ *   aerotab --emit-c81 FILE                     the section as a C81 airfoil table file
+ *   --linear A                                  linear-lift validation section instead:
  *                                               c_l = A alpha, c_d = c_m = 0, no
  *                                               compressibility, no stall
+ *   --c81 FILE                                  imported C81 airfoil tables instead
+ *                                               (c81.h; a malformed file: line, column
+ *                                               and reason, nothing written, status 2)
+ * Settings (--nx, --nz, --name, --linear, --c81) apply to every output, wherever
+ * they stand; the outputs are written in their order, after all the settings are
+ * checked and the C81 file read.
  * Output is deterministic (no timestamps): `make check-tables` compares it
  * byte for byte with the committed firmware/tables/ files. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include "c81.h"
+#include "c81_model.h"
 #include "grid.h"
 #include "section.h"
 
@@ -25,7 +34,9 @@ typedef struct {
     double cz, cx, cm;
 } err3_t;
 
-static double g_linear_a; /* --linear A, for the header of the emitted tables */
+static double g_linear_a;      /* --linear A, for the header of the emitted tables */
+static const char *g_c81_path; /* --c81 FILE, likewise */
+static c81_t g_c81;
 
 static double maxabs(const double *v, size_t n)
 {
@@ -127,6 +138,9 @@ static void emit_header(FILE *f, const grid_t *g, const char *what)
                 " * Linear-lift validation section c_l = %.6g alpha, c_d = c_m = 0 (aerotab "
                 "--linear):\n",
                 g_linear_a);
+    else if (g_c81_path)
+        fprintf(f, " * C81 airfoil tables \"%s\" from %s (aerotab --c81; docs/AERO.md):\n",
+                g_c81.title, g_c81_path);
     else
         fprintf(f, " * NACA 23012-class section model (tools/aerotab/section.h, docs/AERO.md):\n");
     fprintf(f, " * c_z, c_x, c_M (MODEL.md 5) on a uniform grid, index [ix * %d + iz],\n", g->nz);
@@ -218,6 +232,43 @@ static int emit_plot(const grid_t *g, const section_params_t *p, const char *pat
     return fclose(f) != 0;
 }
 
+/* The imported C81 polars: one block per table and Mach number (c_l, then
+ * c_d, then c_m; the first line counts them), each the file's breakpoints
+ * under a column header naming the table and the Mach number. */
+static int emit_polar_c81(const c81_t *c, const char *path)
+{
+    static const char *const nm[3] = { "c_l", "c_d", "c_m" };
+    FILE *f = fopen(path, "w");
+    if (!f)
+        return 1;
+    fprintf(f, "# blocks %d %d %d (c_l, c_d, c_m at each Mach number): alpha_deg value\n",
+            c->t[0].nm, c->t[1].nm, c->t[2].nm);
+    for (int k = 0; k < 3; k++) {
+        const c81_table_t *t = &c->t[k];
+        for (int j = 0; j < t->nm; j++) {
+            fprintf(f, "alpha \"%s, M = %.4g\"\n", nm[k], t->mach[j]);
+            for (int i = 0; i < t->na; i++)
+                fprintf(f, "%.6g %.7g\n", t->alpha[i], t->v[(size_t)i * (size_t)t->nm + (size_t)j]);
+            fprintf(f, "\n\n");
+        }
+    }
+    const c81_table_t *l = &c->t[C81_CL];
+    for (int j = 0; j < l->nm; j++) {
+        double mx = -1e300, amx = 0.0;
+        for (int i = 0; i < l->na; i++) {
+            double v = l->v[(size_t)i * (size_t)l->nm + (size_t)j];
+            if (fabs(l->alpha[i]) <= 30.0 && v > mx) {
+                mx = v;
+                amx = l->alpha[i];
+            }
+        }
+        if (mx > -1e300)
+            printf("M %.4g: c_lmax %.3f at %.2f deg (largest breakpoint within +-30 deg)\n",
+                   l->mach[j], mx, amx);
+    }
+    return fclose(f) != 0;
+}
+
 static int emit_polar(const section_params_t *p, const char *path)
 {
     static const double ms[] = { 0.1, 0.3, 0.5, 0.7, 0.8 };
@@ -244,10 +295,58 @@ static int emit_polar(const section_params_t *p, const char *path)
     return fclose(f) != 0;
 }
 
+/* The section as a C81 file (c81_model.h); removed again if writing fails. */
+static int emit_c81(const section_params_t *p, const char *path)
+{
+    c81_t c;
+    const char *title = g_linear_a > 0.0 ? "linear-lift section (rtrotor)"
+                        : g_c81_path     ? g_c81.title
+                                         : "NACA 23012 class (rtrotor)";
+    if (c81_from_section(&c, p, title))
+        return 1;
+    FILE *f = fopen(path, "w");
+    int rc = !f || c81_write(f, &c) != 0;
+    if (f && fclose(f) != 0)
+        rc = 1;
+    if (rc)
+        remove(path);
+    c81_free(&c);
+    return rc;
+}
+
 static void usage(void)
 {
-    fprintf(stderr, "usage: aerotab [--nx N] [--nz N] [--name SYM] [--linear A] "
-                    "(--study | --emit-c F | --emit-q F | --plot-data F | --polar F)\n");
+    fprintf(stderr, "usage: aerotab [--nx N] [--nz N] [--name SYM] [--linear A | --c81 FILE] "
+                    "(--study | --emit-c F | --emit-q F | --plot-data F | --polar F | "
+                    "--emit-c81 F)...\n");
+}
+
+static int is_output(const char *a)
+{
+    return !strcmp(a, "--emit-c") || !strcmp(a, "--emit-q") || !strcmp(a, "--plot-data") ||
+           !strcmp(a, "--polar") || !strcmp(a, "--emit-c81");
+}
+
+/* One output option with its file. */
+static int run_output(const char *a, const char *v, const section_params_t *p, int nx, int nz,
+                      const char *name)
+{
+    if (!strcmp(a, "--polar"))
+        return g_c81_path ? emit_polar_c81(&g_c81, v) : emit_polar(p, v);
+    if (!strcmp(a, "--emit-c81"))
+        return emit_c81(p, v);
+    grid_t g;
+    if (grid_build(&g, p, nx, nz) != 0)
+        return 1;
+    int rc;
+    if (a[7] == 'c')
+        rc = emit_c(&g, v, name ? name : "aero_naca23012");
+    else if (a[7] == 'q')
+        rc = emit_q(&g, v, name ? name : "aero_naca23012_q");
+    else
+        rc = emit_plot(&g, p, v);
+    grid_free(&g);
+    return rc;
 }
 
 int main(int argc, char **argv)
@@ -260,12 +359,11 @@ int main(int argc, char **argv)
         usage();
         return 2;
     }
+    /* pass 1: the settings, and that every output has its file */
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
-        if (!strcmp(a, "--study")) {
-            rc |= run_study(&p);
+        if (!strcmp(a, "--study"))
             continue;
-        }
         if (!v) {
             usage();
             return 2;
@@ -288,25 +386,48 @@ int main(int argc, char **argv)
                 return 2;
             }
             p.linear_a = g_linear_a = la;
-        } else if (!strcmp(a, "--polar")) {
-            rc |= emit_polar(&p, v);
-        } else if (!strcmp(a, "--emit-c") || !strcmp(a, "--emit-q") || !strcmp(a, "--plot-data")) {
-            grid_t g;
-            if (grid_build(&g, &p, nx, nz) != 0)
-                return 1;
-            if (a[7] == 'c')
-                rc |= emit_c(&g, v, name ? name : "aero_naca23012");
-            else if (a[7] == 'q')
-                rc |= emit_q(&g, v, name ? name : "aero_naca23012_q");
-            else
-                rc |= emit_plot(&g, &p, v);
-            grid_free(&g);
-        } else {
+        } else if (!strcmp(a, "--c81")) {
+            if (g_c81_path) {
+                fprintf(stderr, "aerotab: one --c81 file only\n");
+                return 2;
+            }
+            g_c81_path = v;
+        } else if (!is_output(a)) {
             usage();
             return 2;
         }
-        if (rc)
-            fprintf(stderr, "aerotab: %s %s failed\n", a, v);
     }
+    if (g_c81_path && g_linear_a > 0.0) {
+        fprintf(stderr, "aerotab: --linear and --c81 exclude each other\n");
+        return 2;
+    }
+    if (g_c81_path) {
+        c81_error_t e;
+        if (c81_read_file(g_c81_path, &g_c81, &e) != 0) {
+            if (e.line > 0)
+                fprintf(stderr, "aerotab: %s: line %d, column %d: %s\n", g_c81_path, e.line, e.col,
+                        e.msg);
+            else
+                fprintf(stderr, "aerotab: %s: %s\n", g_c81_path, e.msg);
+            return 2;
+        }
+        p.c81 = &g_c81;
+    }
+    /* pass 2: the outputs in their order */
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i];
+        if (!strcmp(a, "--study")) {
+            rc |= run_study(&p);
+            continue;
+        }
+        const char *v = argv[++i];
+        if (!is_output(a))
+            continue;
+        if (run_output(a, v, &p, nx, nz, name)) {
+            fprintf(stderr, "aerotab: %s %s failed\n", a, v);
+            rc = 1;
+        }
+    }
+    c81_free(&g_c81);
     return rc;
 }

@@ -1,6 +1,7 @@
 /* section.c - NACA 23012-class section model (see section.h). */
 #include <math.h>
 #include "section.h"
+#include "c81.h"
 
 #define DEG (M_PI / 180.0)
 
@@ -24,6 +25,7 @@ void section_params_default(section_params_t *p)
     p->m_dd = 0.74;
     p->cm0 = -0.01;
     p->linear_a = 0.0;
+    p->c81 = NULL;
 }
 
 /* Prandtl-Glauert factor beta = sqrt(1 - M^2) with beta^2 floored smoothly
@@ -64,6 +66,11 @@ static double section_logistic(double u)
 
 void section_eval(const section_params_t *p, double alpha, double m, section_coeffs_t *out)
 {
+    if (p->c81) { /* imported tables; alpha in degrees there */
+        c81_eval(p->c81, alpha * (180.0 / M_PI), m, &out->cl, &out->cd, &out->cm);
+        out->w = 1.0;
+        return;
+    }
     if (p->linear_a > 0.0) { /* linear-lift validation section */
         (void)m;
         out->cl = p->linear_a * remainder(alpha, 2.0 * M_PI);

@@ -29,9 +29,13 @@
  * alpha = +-180 deg (Ma_z = 0, Ma_x < 0).
  * With linear_a > 0 the section is instead the linear-lift one of blade-
  * element momentum theory: c_l = linear_a alpha (alpha in (-pi, pi]),
- * c_d = 0, c_m = 0 at every Mach number (validation tables only). */
+ * c_d = 0, c_m = 0 at every Mach number (validation tables only).
+ * With c81 set the coefficients are instead those of imported C81 tables
+ * (c81.h: linear in alpha and Mach, end Mach columns held; aerotab --c81). */
 #ifndef RTROTOR_TOOLS_SECTION_H
 #define RTROTOR_TOOLS_SECTION_H
+
+struct c81_airfoil;
 
 typedef struct {
     double a0;       /* low-Mach lift slope [1/rad] */
@@ -46,11 +50,12 @@ typedef struct {
     double cm0;
     double linear_a; /* > 0: linear-lift validation section instead (aerotab --linear A):
                            c_l = linear_a alpha, c_d = c_m = 0, no compressibility, no stall */
+    const struct c81_airfoil *c81; /* non-NULL: C81 tables instead (aerotab --c81 FILE) */
 } section_params_t;
 
 typedef struct {
     double cl, cd, cm; /* section coefficients */
-    double w;          /* attached-flow weight (1 attached, 0 separated/flat plate) */
+    double w;          /* attached-flow weight (1 attached, 0 separated/flat plate; 1 for C81) */
 } section_coeffs_t;
 
 /* The default NACA 23012-class parameter set. */

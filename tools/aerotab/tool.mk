@@ -1,7 +1,8 @@
 # aerotab: builds the Mach-number aero tables from the NACA 23012-class
 # section model (section.c), with the grid study (--study) and plot data.
 TOOLS += aerotab
-TOOL_SRCS_aerotab := tools/aerotab/aerotab.c tools/aerotab/grid.c tools/aerotab/section.c
+TOOL_SRCS_aerotab := tools/aerotab/aerotab.c tools/aerotab/grid.c tools/aerotab/section.c \
+                     tools/aerotab/c81.c tools/aerotab/c81_model.c
 TOOL_LDLIBS_aerotab := -lm
 
 # Default grid: dx = 0.01 (106 breakpoints), dz = 0.0025 (105) - docs/AERO.md
