@@ -35,9 +35,20 @@ $(AEROTAB_TEST): tests/tools/aerotab/test_aero_lookup.c tools/aerotab/section.c 
 	$(HOST_CC) $(TOOL_CFLAGS) $(SAN) -Wdouble-promotion -Ifirmware -Itools/aerotab $(filter %.c,$^) $(HOST_LIB) $(CMOCKA_LIBS) -lm -o $@
 TEST_BINS += $(AEROTAB_TEST)
 
-# Plot of c_z against Ma_z (docs/img/cz_tables.png): `make aero-plot`
+# Plot of c_z against Ma_z (docs/img/cz_tables.png): `make aero-plot`.
+# With AIRFOIL=file.c81 instead: that file's polars and the c_z table built
+# from it, into $(BUILD)/aero-plot/ (docs/img untouched; docs/AERO.md, "C81
+# airfoil tables").
+ifeq ($(strip $(AIRFOIL)),)
 aero-plot: $(TOOL_DIR)/aerotab
 	@mkdir -p $(BUILD)/aero-plot docs/img
 	$(TOOL_DIR)/aerotab $(AEROTAB_GRID) --plot-data $(BUILD)/aero-plot/cz.dat --polar $(BUILD)/aero-plot/polar.dat
 	gnuplot -e "datadir='$(BUILD)/aero-plot'; outdir='docs/img'" tools/aerotab/plot.gp
+else
+aero-plot: $(TOOL_DIR)/aerotab $(AIRFOIL)
+	@mkdir -p $(BUILD)/aero-plot
+	$(TOOL_DIR)/aerotab $(AEROTAB_GRID) --c81 $(AIRFOIL) --plot-data $(BUILD)/aero-plot/c81_cz.dat --polar $(BUILD)/aero-plot/c81_polar.dat
+	gnuplot -e "datadir='$(BUILD)/aero-plot'; outdir='$(BUILD)/aero-plot'; airfoil='$(notdir $(AIRFOIL))'" tools/aerotab/plot_c81.gp
+	@echo "aero-plot: $(BUILD)/aero-plot/c81_polars.png $(BUILD)/aero-plot/c81_cz_tables.png"
+endif
 .PHONY: aero-plot
