@@ -192,9 +192,9 @@ static int parse_header(reader_t *r, c81_t *c, int n[6])
         int v = (f0 == ' ' ? 0 : f0 - '0') * 10 + (f1 - '0');
         int min = k % 2 ? 2 : 1;
         if (v < min)
-            return fail(r, 1, c0 + 1, "count %s = %d: the %s table needs at least %d %s%s",
-                        count_name[k], v, table_name[k / 2], min, what,
-                        k % 2 ? " (-180 and 180 deg)" : "");
+            return fail(r, 1, c0 + 1, "count %s = %d: the %s table needs at least %s",
+                        count_name[k], v, table_name[k / 2],
+                        k % 2 ? "2 angles (-180 and 180 deg)" : "1 Mach number");
         n[k] = v;
     }
     int nb = first_nonblank(&ln, C81_TITLE_LEN + 12, ln.len);
@@ -239,7 +239,7 @@ static int parse_mach(reader_t *r, c81_table_t *t, int k)
                             t->mach[im], t->mach[im - 1], what);
         }
         char hint[96];
-        snprintf(hint, sizeof hint, " (more Mach numbers than the count %s = %d in line 1?)",
+        snprintf(hint, sizeof hint, ": more Mach numbers than the count %s = %d in line 1?",
                  count_name[2 * k], t->nm);
         if (rest_blank(r, &ln, C81_FIELD * (nf + 1), hint))
             return -1;
@@ -305,13 +305,13 @@ static int parse_rows(reader_t *r, c81_table_t *t, int k)
             for (int f = 0; f < nf; f++) {
                 int im = l * C81_PER_LINE + f, c0 = C81_FIELD * (f + 1);
                 char what[112];
-                snprintf(what, sizeof what, "%s at angle row %d, Mach %g (value %d of %d)", tn,
+                snprintf(what, sizeof what, "%s at angle row %d, Mach %g, value %d of %d", tn,
                          ia + 1, t->mach[im], im + 1, t->nm);
                 if (get_field(r, &ln, c0, what, &t->v[(size_t)ia * (size_t)t->nm + (size_t)im]))
                     return -1;
             }
             char hint[96];
-            snprintf(hint, sizeof hint, " (more values than the count %s = %d in line 1?)",
+            snprintf(hint, sizeof hint, ": more values than the count %s = %d in line 1?",
                      count_name[2 * k], t->nm);
             if (rest_blank(r, &ln, C81_FIELD * (nf + 1), hint))
                 return -1;
@@ -505,6 +505,8 @@ int c81_format_field(double v, char out[8])
         }
     if (!best[0])
         return -1;
+    if (strtod(best, NULL) == 0.0)
+        strcpy(best, "0."); /* not "-0." */
     snprintf(out, C81_FIELD + 1, "%*s", C81_FIELD, best);
     return 0;
 }

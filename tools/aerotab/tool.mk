@@ -30,10 +30,23 @@ endef
 # Test of the firmware look-up (float host build) against the direct section
 # model: links the tool's section library.
 AEROTAB_TEST := $(TEST_DIR)/tools/aerotab/test_aero_lookup
-$(AEROTAB_TEST): tests/tools/aerotab/test_aero_lookup.c tools/aerotab/section.c tools/aerotab/grid.c $(HOST_LIB)
+$(AEROTAB_TEST): tests/tools/aerotab/test_aero_lookup.c tools/aerotab/section.c tools/aerotab/grid.c tools/aerotab/c81.c $(HOST_LIB)
 	@mkdir -p $(dir $@)
 	$(HOST_CC) $(TOOL_CFLAGS) $(SAN) -Wdouble-promotion -Ifirmware -Itools/aerotab $(filter %.c,$^) $(HOST_LIB) $(CMOCKA_LIBS) -lm -o $@
 TEST_BINS += $(AEROTAB_TEST)
+
+# Tests of the C81 reader, evaluator and writer (ASan/UBSan; the round trip
+# compares with the committed tables, so the float host build is linked) and
+# of the command line (--c81, --emit-c81, make aero-plot AIRFOIL=).
+C81_TEST := $(TEST_DIR)/tools/aerotab/test_c81
+C81_TEST_SRCS := tests/tools/aerotab/test_c81.c tools/aerotab/c81.c tools/aerotab/c81_model.c \
+                 tools/aerotab/section.c tools/aerotab/grid.c
+$(C81_TEST): $(C81_TEST_SRCS) $(wildcard tools/aerotab/*.h) data/airfoils/thin_plate.c81 $(HOST_LIB)
+	@mkdir -p $(dir $@)
+	$(HOST_CC) $(TOOL_CFLAGS) $(SAN) -Wdouble-promotion -Ifirmware -Itools/aerotab \
+	    -DC81_SAMPLE='"$(CURDIR)/data/airfoils/thin_plate.c81"' $(C81_TEST_SRCS) $(HOST_LIB) $(CMOCKA_LIBS) -lm -o $@
+TEST_BINS += $(C81_TEST)
+TEST_SCRIPTS += tests/tools/aerotab/test_c81_cli.sh
 
 # Plot of c_z against Ma_z (docs/img/cz_tables.png): `make aero-plot`.
 # With AIRFOIL=file.c81 instead: that file's polars and the c_z table built
