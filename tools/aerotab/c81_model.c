@@ -61,23 +61,28 @@ static double curvature(const section_params_t *p, double a, const double *mach,
 
 /* The running integral r[] of the density sqrt(w) over n + 1 equally spaced
  * samples, w taken as its largest within +-win samples (so that a peak
- * between two samples is not missed), and floored at DENSITY_FLOOR times
- * its mean (so that no cell grows without bound where the curvature
- * vanishes: the file stays usable beyond the table range). */
+ * between two samples is not missed), floored at DENSITY_FLOOR times its
+ * mean (so that no cell grows without bound where the curvature vanishes:
+ * the file stays usable beyond the table range) and capped at DENSITY_CAP
+ * times it (so that a jump, like the linear section's c_l at +-180 deg,
+ * cannot take nearly all the points; the built-in section stays below the
+ * cap, its densest angle cells being 15 times the mean density). */
 #define DENSITY_FLOOR 0.25
+#define DENSITY_CAP 20.0
 static void density(const double *w, double *r, int n, int win)
 {
     double sum = 0.0;
     for (int i = 0; i <= n; i++)
         sum += sqrt(w[i]);
-    double floor_rho = DENSITY_FLOOR * sum / (n + 1), prev = 0.0;
+    /* no curvature at all: uniform */
+    double mean = sum > 0.0 ? sum / (n + 1) : 1.0, prev = 0.0;
     r[0] = 0.0;
     for (int i = 0; i <= n; i++) {
         double m = 0.0;
         for (int k = i - win; k <= i + win; k++)
             if (k >= 0 && k <= n && w[k] > m)
                 m = w[k];
-        double rho = fmax(sqrt(m), floor_rho);
+        double rho = fmin(fmax(sqrt(m), DENSITY_FLOOR * mean), DENSITY_CAP * mean);
         if (i > 0)
             r[i] = r[i - 1] + 0.5 * (prev + rho);
         prev = rho;
