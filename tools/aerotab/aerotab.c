@@ -247,22 +247,23 @@ static int emit_plot(const grid_t *g, const section_params_t *p, const char *pat
 }
 
 /* The imported C81 polars: one block per table and Mach number (c_l, then
- * c_d, then c_m; the first line counts them), each the file's breakpoints
- * under a column header naming the table and the Mach number. */
+ * c_d, then c_m; the first line counts them), each the file's breakpoints:
+ * alpha, the coefficient, the Mach number. */
 static int emit_polar_c81(const c81_t *c, const char *path)
 {
     static const char *const nm[3] = { "c_l", "c_d", "c_m" };
     FILE *f = fopen(path, "w");
     if (!f)
         return 1;
-    fprintf(f, "# blocks %d %d %d (c_l, c_d, c_m at each Mach number): alpha_deg value\n",
+    fprintf(f, "# blocks %d %d %d (c_l, c_d, c_m at each Mach number): alpha_deg value M\n",
             c->t[0].nm, c->t[1].nm, c->t[2].nm);
     for (int k = 0; k < 3; k++) {
         const c81_table_t *t = &c->t[k];
         for (int j = 0; j < t->nm; j++) {
-            fprintf(f, "alpha \"%s, M = %.4g\"\n", nm[k], t->mach[j]);
+            fprintf(f, "# %s, M = %.6g\n", nm[k], t->mach[j]);
             for (int i = 0; i < t->na; i++)
-                fprintf(f, "%.6g %.7g\n", t->alpha[i], t->v[(size_t)i * (size_t)t->nm + (size_t)j]);
+                fprintf(f, "%.6g %.7g %.6g\n", t->alpha[i],
+                        t->v[(size_t)i * (size_t)t->nm + (size_t)j], t->mach[j]);
             fprintf(f, "\n\n");
         }
     }

@@ -10,18 +10,21 @@ counts = system("awk 'NR == 1 { print $3, $4, $5; exit }' ".polar)
 nl = int(word(counts, 1)); nd = int(word(counts, 2)); nm = int(word(counts, 3))
 set terminal pngcairo size 1100,1500 font ",10"
 set output outdir.'/c81_polars.png'
-set multiplot layout 3,1 title "C81 airfoil tables ".name.": the file's breakpoints, joined as aerotab interpolates (linear in alpha)"
+set multiplot layout 3,1 title "C81 airfoil tables ".name.": the file's breakpoints, joined as aerotab interpolates (linear in alpha); colour: Mach number"
 set xlabel "alpha [deg]"
 set xrange [-180:180]
 set xtics 30
 set grid
-set key outside right
+set palette rgb 33,13,10
+set cblabel "M"
+mmax = real(system("awk '!/^#/ && NF == 3 && $3 > m { m = $3 } END { print m + 0 }' ".polar))
+set cbrange [0:(mmax > 0.1 ? mmax : 0.1)]
 set ylabel "c_l"
-plot for [i=0:nl-1] polar index i using 1:2 with linespoints pt 7 ps 0.4 title columnheader(2)
+plot for [i=0:nl-1] polar index i using 1:2:3 with linespoints pt 7 ps 0.3 lc palette notitle
 set ylabel "c_d"
-plot for [i=nl:nl+nd-1] polar index i using 1:2 with linespoints pt 7 ps 0.4 title columnheader(2)
+plot for [i=nl:nl+nd-1] polar index i using 1:2:3 with linespoints pt 7 ps 0.3 lc palette notitle
 set ylabel "c_m"
-plot for [i=nl+nd:nl+nd+nm-1] polar index i using 1:2 with linespoints pt 7 ps 0.4 title columnheader(2)
+plot for [i=nl+nd:nl+nd+nm-1] polar index i using 1:2:3 with linespoints pt 7 ps 0.3 lc palette notitle
 unset multiplot
 # c81_cz.dat blocks: Ma_x = -0.15 -0.05 0.0 0.1 0.3 0.5 0.7 0.9 -0.1 0.05
 set terminal pngcairo size 1100,750 font ",11"
