@@ -12,6 +12,7 @@ PACKAGES=(
   libcmocka-dev                    # unit-test framework
   liblapack-dev libblas-dev        # offline tools: generalised eigenproblem
   gnuplot-nox                      # figures (PNG)
+  parallel                         # tools/sweep: GNU parallel runs the points, also over ssh
   stlink-tools                     # make flash: st-flash for STM32 boards
   clang-14 libclang-rt-14-dev      # libFuzzer + sanitizers for the protocol fuzz test
   cppcheck clang-tidy-14           # make lint (tools/lint)
