@@ -25,8 +25,8 @@
 #    0.05 W) plus the bound of a 60-term float sum, 60 * 2^-24 * max|x|
 #    (max|x| over the window, read from the CSV here).
 # 4. Malformed input refused: a column in another unit, psi not advancing
-#    by 2 pi / N, a missing column, a non-number, no complete revolution;
-#    a nan in the window gives nan results.
+#    by 2 pi / N, a missing column, a non-number in the window, a letter
+#    anywhere, no complete revolution; a nan in the window gives nan results.
 set -u
 B=${RTROTOR_BUILD:-build}
 R=tools/sweep/reduce.awk
@@ -161,8 +161,10 @@ refuse "fz in kN" "$T/bad1.csv" 60 "unit 'kN'"
 refuse "wrong steps per revolution" "$T/old.csv" 120 "psi does not advance\|no complete revolution"
 sed '1s/,power,/,pwr,/' "$T/old.csv" >"$T/bad2.csv"
 refuse "no power column" "$T/bad2.csv" 60 "no column power"
-sed '130s/,45,-10,/,45,x,/' "$T/old.csv" >"$T/bad3.csv"
-refuse "a non-number" "$T/bad3.csv" 60 "is not a number"
+sed '130s/,45,-10,/,45,1.2.3,/' "$T/old.csv" >"$T/bad3.csv"
+refuse "a non-number in the window" "$T/bad3.csv" 60 "'1.2.3' is not a number"
+sed '10s/,45,-10,/,45,x,/' "$T/old.csv" >"$T/bad5.csv"
+refuse "a letter before the window" "$T/bad5.csv" 60 "line 10: characters that are in no number"
 head -100 "$T/old.csv" >"$T/bad4.csv"
 refuse "no complete revolution" "$T/bad4.csv" 60 "no complete revolution"
 sed '131s/,45,-10,/,45,nan,/' "$T/old.csv" >"$T/nan.csv"

@@ -9,17 +9,21 @@
 # row with blade-1 azimuth psi = 0 (PITCH forms psi = 2 pi j / N exactly, so
 # that row holds 0): the window host_sim's trim averages over and prints as
 # "trim: last revolution (steps ...)". Its rows must have consecutive step
-# numbers and psi advancing by 2 pi / spr, or the file is refused.
+# numbers and psi advancing by 2 pi / spr, or the file is refused. Every
+# row must have the header's field count, a finite psi and only characters
+# of numbers; the window's values are checked one by one.
 #
-# Columns are found by name, in either form host_sim writes or will write:
-# the bare catalog name (fz, m_flap1, psi) or the name followed by _unit
-# (fz_N, m_flap1_Nm, v0_m_s, psi_deg). psi, tip_tor and pitch may be in rad
-# (bare name or _rad) or deg (_deg); every other unit suffix must be the SI
-# unit the catalog gives (struct/sensors.h), else the file is refused: a
-# column in another unit is never read as if it were SI.
+# Columns are found by name, in either form: the bare catalog name (fz,
+# m_flap1, psi: host_sim's header today) or the name followed by _unit
+# (fz_N, m_flap1_Nm, v0_m_s, psi_deg: the unit-carrying header host_sim is
+# being changed to, with psi then in degrees), so this works before and
+# after that change. psi and tip_tor may be in rad (bare name or _rad) or
+# deg (_deg), told by the name; every other unit suffix must be the SI unit
+# the catalog gives (struct/sensors.h), else the file is refused: a column
+# in another unit is never read as if it were SI.
 #
 # Fourier sums over the window (psi_j of the rows, N = spr samples of one
-# period, exact for harmonics below N/2 apart from aliasing of n = N - 4):
+# period: exact but for the aliases of 4/rev, harmonics N - 4, N + 4, ...):
 #   x_4c = (2/N) sum x_j cos 4 psi_j,  x_4s = (2/N) sum x_j sin 4 psi_j,
 #   amplitude sqrt(x_4c^2 + x_4s^2),   x(psi) ~ x_0 + x_4c cos 4psi + x_4s sin 4psi
 # Multiblade tip flap (blade k at psi + (k-1) 90 deg, MODEL.md 3):
@@ -144,30 +148,40 @@ NR == 1 {
     next
 }
 
+# Every row: its field count, its characters, psi; the line is kept (split
+# only for the window, in END: most rows are never needed).
 {
     if (NF != ncols)
         fail("line " NR ": " NF " fields, the header has " ncols)
-    for (j = 1; j <= nneed; j++) {
-        name = need[j]
-        s = $(col[name])
-        if (!number_ok(s))
-            fail("line " NR ", column " head[col[name]] ": '" s "' is not a number")
-        if (is_nonfinite_text(s)) {
-            rowbad[NR] = 1
-            s = 1  # a placeholder: the row's results are reported as nan
-        }
-        v[NR, name] = (s + 0) * scale[name]
-    }
+    if ($0 !~ /^[-+.0-9eEnaif,]*$/)
+        fail("line " NR ": characters that are in no number")
+    s = $(col["psi"])
+    if (!number_ok(s) || is_nonfinite_text(s))
+        fail("line " NR ", column " head[col["psi"]] ": '" s "' is not a finite number")
+    line[NR] = $0
     last = NR
-    if (v[NR, "psi"] == 0) {
+    if (s + 0 == 0) {
         # a revolution starts here; rows before the previous start are not needed
         for (r = prev; r > 0 && r < start; r++)
-            for (j = 1; j <= nneed; j++) {
-                delete v[r, need[j]]
-                delete rowbad[r]
-            }
+            delete line[r]
         prev = start
         start = NR
+    }
+}
+
+# row r's values of the columns read into v[r, name], checked, in SI
+function load(r,    f, j, name, t) {
+    split(line[r], f, ",")
+    for (j = 1; j <= nneed; j++) {
+        name = need[j]
+        t = f[col[name]]
+        if (!number_ok(t))
+            fail("line " r ", column " head[col[name]] ": '" t "' is not a number")
+        if (is_nonfinite_text(t)) {
+            bad = 1
+            t = 1  # a placeholder: the results are reported as nan
+        }
+        v[r, name] = (t + 0) * scale[name]
     }
 }
 
@@ -183,6 +197,8 @@ END {
         fail("no complete revolution starting at psi = 0 (" spr " steps per revolution; run more revolutions)")
     n = spr
     dpsi = 2 * PI / n
+    for (r = first; r < first + n; r++)
+        load(r)
     for (r = first; r < first + n; r++) {
         if (r > first) {
             if (v[r, "step"] != v[r - 1, "step"] + 1)
@@ -191,8 +207,6 @@ END {
             if (d > 1e-5 || d < -1e-5)
                 fail("line " r ": psi does not advance by 2 pi / " n " (steps per revolution wrong?)")
         }
-        if (rowbad[r])
-            bad = 1
         p = v[r, "psi"]
         c4 = cos(4 * p)
         s4 = sin(4 * p)
