@@ -13,8 +13,11 @@
  * --realtime  one step per period on absolute deadlines; SCHED_FIFO and
  *             mlockall when permitted
  * --scenario  the test case the IC starts from (rotor/scenario.h; default b)
- * --csv       every step's sensor record, one row per step, catalog names as
- *             the header (9 significant digits; 17 in the reference build)
+ * --csv       every step's sensor record, one row per step, in the catalog's
+ *             units; the header names each column name_unit (thrust_N,
+ *             pitch1_deg; dimensionless ones bare: mu, step), by
+ *             rotor_sensor_csv_name() (9 significant digits; 17 in the
+ *             reference build)
  * --reference run the double-precision reference build (host_sim_ref, next
  *             to this program) with the same arguments
  * --mu, --v-tunnel, --shaft, --collective, --cyclic-c, --cyclic-s
@@ -472,8 +475,14 @@ int main(int argc, char **argv)
             perror(csv);
             return 1;
         }
-        for (int i = 0; i < ROTOR_SENSOR_COUNT; i++)
-            fprintf(g_csv, i ? ",%s" : "%s", rotor_sensor_info[i].name);
+        for (int i = 0; i < ROTOR_SENSOR_COUNT; i++) {
+            char col[48];
+            if (rotor_sensor_csv_name(i, col, (int)sizeof col) < 0) {
+                fprintf(stderr, "host_sim: CSV column %d has no name\n", i);
+                return 1;
+            }
+            fprintf(g_csv, i ? ",%s" : "%s", col);
+        }
         fputc('\n', g_csv);
     }
     fprintf(stderr, "host_sim: %s build, scenario %s (%s), %lu steps/rev\n", BUILD_NAME, sc->name,

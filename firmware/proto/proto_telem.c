@@ -18,7 +18,6 @@
 #include "bsp.h"
 #include "control/control.h"
 #include "core/barrier.h"
-#include "core/consts.h"
 #include "core/spsc.h"
 #include "rotor/rotor.h"
 #include "trim/trim.h"
@@ -67,7 +66,7 @@ static snap_t g_snap;
 static volatile int g_snap_state;
 static unsigned g_snap_blade, g_snap_az; /* requested: blade 0..3, its azimuth index */
 static unsigned g_snap_az1;              /* blade 1's azimuth index at capture */
-static real_t g_snap_az_scale;           /* N / (2 pi) */
+static real_t g_snap_az_scale;           /* N / 360: the record's psi is in deg */
 static uint32_t g_snapshots;
 
 /* --- lock-step link ----------------------------------------------------- */
@@ -232,7 +231,7 @@ int proto_snapshot_request(unsigned blade, unsigned az_index)
     /* blade b is (b-1) N/4 steps ahead of blade 1 */
     const unsigned off = (blade - 1) * (N / ROTOR_N_BLADES);
     g_snap_az1 = (az_index + N - off) % N;
-    g_snap_az_scale = (real_t)N * RT_INV_TWO_PI;
+    g_snap_az_scale = (real_t)N * RC(0.0027777777777777778); /* 1 / 360 deg */
     compiler_barrier();
     g_snap_state = SNAP_ARMED;
     return PROTO_E_OK;

@@ -25,7 +25,7 @@
  * untouched, and commits it only when every part succeeded. */
 typedef struct {
     rotor_config_t cfg;
-    real_t h, two_pi_over_n;
+    real_t h, two_pi_over_n, deg_per_step; /* step, rad and deg of azimuth per step */
     pitch_t pitch;
     pitch_in_t pitch_in;
     pitch_out_t pitch_out;
@@ -77,7 +77,7 @@ static void copy_pitch_outputs(rotor_model_t *r)
     }
     r->aero_in.v_x = r->thrust_in.v_x = p->v_x;
     r->aero_in.v_z = r->thrust_in.v_z = p->v_z;
-    r->thrust_in.psi = (real_t)p->az_index * r->two_pi_over_n;
+    r->thrust_in.psi = (real_t)p->az_index * r->deg_per_step; /* the record's deg, exact */
 }
 
 static void copy_aero_outputs(rotor_model_t *r)
@@ -170,7 +170,8 @@ static int model_build(rotor_model_t *r, const rotor_config_t *cfg, const pitch_
     recip_t inv;
     recip_init(&inv, (real_t)n);
     r->two_pi_over_n = RT_TWO_PI * inv.x;
-    r->h = r->two_pi_over_n / cfg->omega; /* IC: divide */
+    r->h = r->two_pi_over_n / cfg->omega;    /* IC: divide */
+    r->deg_per_step = RC(360.0) / (real_t)n; /* IC: divide; 6, 3, 1.5 exactly */
     r->pitch_in = *in;
     if (aero_proc_ic(&r->aero_k, cfg) != 0 || root_proc_ic(&r->root_k, cfg, r->h) != 0 ||
         pitch_ic(&r->pitch, cfg->omega, n, &cfg->rates, 0, in, &r->pitch_out) != 0 ||

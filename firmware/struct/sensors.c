@@ -13,6 +13,42 @@ const rotor_sensor_info_t rotor_sensor_info[ROTOR_SENSOR_COUNT] = {
 #undef SENSOR_INFO_B
 };
 
+/* Appends c to buf (length *len, capacity n, room kept for the NUL);
+ * 0 if it does not fit. */
+static int put_char(char *buf, int n, int *len, char c)
+{
+    if (*len + 1 >= n)
+        return 0;
+    buf[(*len)++] = c;
+    return 1;
+}
+
+int rotor_sensor_csv_name(int i, char *buf, int n)
+{
+    if (n <= 0)
+        return -1;
+    buf[0] = '\0';
+    if (i < 0 || i >= ROTOR_SENSOR_COUNT)
+        return -1;
+    const char *u = rotor_sensor_info[i].unit;
+    const int dimensionless = u[0] == '1' && u[1] == '\0';
+    int len = 0, ok = 1;
+    for (const char *p = rotor_sensor_info[i].name; *p && ok; p++)
+        ok = put_char(buf, n, &len, *p);
+    if (!dimensionless) {
+        ok = ok && put_char(buf, n, &len, '_');
+        for (const char *p = u; *p && ok; p++) {
+            char c = *p;
+            if (c == '/')
+                c = '_';
+            if (c != ' ' && c != '^')
+                ok = put_char(buf, n, &len, c);
+        }
+    }
+    buf[ok ? len : 0] = '\0';
+    return ok ? len : -1;
+}
+
 void rotor_sensors_to_array(const rotor_sensors_t *s, real_t out[ROTOR_SENSOR_COUNT])
 {
     int i = 0;

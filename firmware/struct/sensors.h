@@ -6,8 +6,14 @@
  * From it come the struct, the catalog (names and units in this order: CSV
  * columns, the text stream, telemetry channels 0..ROTOR_SENSOR_COUNT-1),
  * the channel indices ROTOR_SI_<name> and the int16 telemetry resolution
- * `lsb` (unit per count, docs/PROTOCOL.md). The step count comes first and
- * is the only integer. Bottom layer: THRUST fills the record. */
+ * `lsb` (unit per count, docs/PROTOCOL.md; lsb x 32767 is the int16 range,
+ * noted where it is close to the channel's range). The step count comes
+ * first and is the only integer. Bottom layer: THRUST fills the record.
+ *
+ * Units, one per kind, as the operator gives them: angles in deg (the
+ * operator inputs are deg; THRUST converts the model's radians once, where
+ * it fills the record), lengths in m, forces N, moments N m, power W,
+ * velocity m/s; "1" is dimensionless. */
 #ifndef RTROTOR_SENSORS_H
 #define RTROTOR_SENSORS_H
 
@@ -17,11 +23,11 @@
 
 /* clang-format off */
 #define ROTOR_SENSOR_LIST(S, B)                                                            \
-    S(psi,      "rad", 2e-4f)   /* blade 1 azimuth */                                      \
+    S(psi,      "deg", 0.02f)   /* blade 1 azimuth, 0..360 (int16 +-655) */                \
     B(tip_flap, "m",   1e-5f)   /* tip deflections: w, up + */                             \
     B(tip_lag,  "m",   1e-5f)   /*   v, lead + */                                          \
-    B(tip_tor,  "rad", 1e-5f)   /*   elastic twist, nose up + */                           \
-    B(pitch,    "rad", 2e-5f)   /* root pitch */                                           \
+    B(tip_tor,  "deg", 5e-4f)   /*   elastic twist, nose up + (int16 +-16.4) */            \
+    B(pitch,    "deg", 0.002f)  /* root pitch (int16 +-65.5) */                            \
     B(m_flap,   "N m", 0.02f)   /* root strain gauges: flap moment at r_h */               \
     B(m_lag,    "N m", 0.02f)   /*   lag moment at r_h */                                  \
     B(m_tor,    "N m", 0.001f)  /*   torsion moment at the root */                         \
@@ -69,6 +75,14 @@ typedef struct {
 } rotor_sensor_info_t;
 
 extern const rotor_sensor_info_t rotor_sensor_info[ROTOR_SENSOR_COUNT];
+
+/* The CSV column name of channel i: name_unit, the unit token being the
+ * catalog unit with spaces removed, '/' -> '_', '^' removed, and no suffix
+ * for "1" (thrust_N, m_flap1_Nm, v0_m_s, pitch1_deg, mu, step). Writes it
+ * NUL-terminated to buf (n bytes) and returns its length, or -1 (buf[0] =
+ * '\0' when n > 0) if i is no channel or the name does not fit. The one
+ * place of the rule: host_sim --csv, tools/sensorcmp. */
+int rotor_sensor_csv_name(int i, char *buf, int n);
 
 /* The record as an array in catalog order (the step count as a real). */
 void rotor_sensors_to_array(const rotor_sensors_t *s, real_t out[ROTOR_SENSOR_COUNT]);

@@ -3,6 +3,7 @@
 
 #include "math/recip.h"
 #include "core/block_copy.h"
+#include "core/consts.h"
 
 const unsigned thrust_harm_orders[THRUST_N_HARM_ORDERS] = { 0, 1, 2, 4, 8 };
 
@@ -59,8 +60,9 @@ void thrust_balance(const thrust_k_t *k, const thrust_in_t *in, rotor_sensors_t 
         mz[bl] = L->m_lag + k->r_h * L->s_y;
         o->tip_flap[bl] = in->tip_flap[bl];
         o->tip_lag[bl] = in->tip_lag[bl];
-        o->tip_tor[bl] = in->tip_tor[bl];
-        o->pitch[bl] = in->theta[bl];
+        /* the record's angles in deg (struct/sensors.h), the model's in rad */
+        o->tip_tor[bl] = in->tip_tor[bl] * RT_PER_DEG;
+        o->pitch[bl] = in->theta[bl] * RT_PER_DEG;
         o->m_flap[bl] = L->m_flap;
         o->m_lag[bl] = L->m_lag;
         o->m_tor[bl] = L->m_tor;

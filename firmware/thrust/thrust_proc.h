@@ -16,6 +16,9 @@
  * flow down through the disc.
  * Harmonic analysis of Fx, Fy, Fz, Mx, My, Mz at orders 0, 1, 2, 4, 8 in
  * the fixed frame (N_b/rev = 4/rev is what an HHC controller minimises).
+ * The sensor record is in the catalog's units (struct/sensors.h): pitch
+ * and tip torsion in deg, converted here from the model's rad by one
+ * multiply each; psi comes in deg.
  */
 #ifndef RTROTOR_THRUST_PROC_H
 #define RTROTOR_THRUST_PROC_H
@@ -38,7 +41,7 @@ typedef struct {
 
 typedef struct {
     uint32_t step;
-    real_t psi; /* blade 1 azimuth, rad */
+    real_t psi; /* blade 1 azimuth, deg (for the record only; exactly j 360 / N) */
     real_t cos_psi[ROTOR_N_BLADES], sin_psi[ROTOR_N_BLADES];
     real_t theta[ROTOR_N_BLADES];
     real_t v_x, v_z;

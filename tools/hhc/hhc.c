@@ -314,7 +314,7 @@ int main(int argc, char **argv)
         for (unsigned i = 0; i < PROTO_MAX_CHANNELS; i++)
             v[i] = proto_get_f32(&t->p[PW_TEL_VALUES + 4 * i]);
         late = v[2];
-        const double psi = v[1];
+        const double psi = v[1] * DEG; /* the catalog's psi is in deg */
         if (k % N == 0 && k > 0) {
             const int r = (int)(k / N);
             double z[NZ];

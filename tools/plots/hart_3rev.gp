@@ -21,16 +21,16 @@ sel(s, v) = s >= from ? v : NaN
 
 do for [cs in "c d"] {
     file = datadir.'/'.cs.'.csv'
-    eval harmonic(file, '180 / pi * column("tip_tor1")', 3, cs."T3")
-    eval harmonic(file, '1e3 * column("tip_flap1")', 1, cs."W1")
-    eval harmonic(file, '1e3 * column("tip_flap1")', 3, cs."W3")
-    eval harmonic(file, 'column("m_flap1")', 3, cs."M3")
-    eval harmonic(file, 'column("fz")', 0, cs."Z0")
-    eval harmonic(file, 'column("fz")', 4, cs."Z4")
-    eval harmonic(file, 'column("mx")', 4, cs."X4")
-    eval harmonic(file, 'column("my")', 4, cs."Y4")
-    stats file using (sel(column("step"), 1e3 * column("tip_flap1"))) name cs."W" nooutput
-    stats file using (sel(column("step"), column("m_flap1"))) name cs."M" nooutput
+    eval harmonic(file, 'column("tip_tor1_deg")', 3, cs."T3")
+    eval harmonic(file, '1e3 * column("tip_flap1_m")', 1, cs."W1")
+    eval harmonic(file, '1e3 * column("tip_flap1_m")', 3, cs."W3")
+    eval harmonic(file, 'column("m_flap1_Nm")', 3, cs."M3")
+    eval harmonic(file, 'column("fz_N")', 0, cs."Z0")
+    eval harmonic(file, 'column("fz_N")', 4, cs."Z4")
+    eval harmonic(file, 'column("mx_Nm")', 4, cs."X4")
+    eval harmonic(file, 'column("my_Nm")', 4, cs."Y4")
+    stats file using (sel(column("step"), 1e3 * column("tip_flap1_m"))) name cs."W" nooutput
+    stats file using (sel(column("step"), column("m_flap1_Nm"))) name cs."M" nooutput
 }
 print sprintf("hart_3rev: c / d: tip torsion 3/rev %.3f / %.3f deg (phase %.0f); tip flap 1/rev %.2f / %.2f mm, 3/rev %.2f / %.2f mm, p-p %.1f / %.1f mm", \
     cT3_amp, dT3_amp, wrap(dT3_phase), cW1_amp, dW1_amp, cW3_amp, dW3_amp, cW_max - cW_min, dW_max - dW_min)
@@ -54,20 +54,20 @@ set offsets 0, 0, graph 0.35, graph 0.04
 lc_c = "#0060ad"; lc_d = "#dd181f"
 
 set ylabel "root pitch, blade 1 [deg]"
-plot fc using (az(column("step"))):(sel(column("step"), 180 / pi * column("pitch1"))) with lines lw 2 lc rgb lc_c title tc, \
-     fd using (az(column("step"))):(sel(column("step"), 180 / pi * column("pitch1"))) with lines lw 2 lc rgb lc_d title td
+plot fc using (az(column("step"))):(sel(column("step"), column("pitch1_deg"))) with lines lw 2 lc rgb lc_c title tc, \
+     fd using (az(column("step"))):(sel(column("step"), column("pitch1_deg"))) with lines lw 2 lc rgb lc_d title td
 
 set ylabel "elastic tip torsion [deg]"
-plot fc using (az(column("step"))):(sel(column("step"), 180 / pi * column("tip_tor1"))) with lines lw 2 lc rgb lc_c title sprintf("c: 3/rev %.2f deg", cT3_amp), \
-     fd using (az(column("step"))):(sel(column("step"), 180 / pi * column("tip_tor1"))) with lines lw 2 lc rgb lc_d title sprintf("d: 3/rev %.2f deg, phase %.0f deg (nose up +)", dT3_amp, wrap(dT3_phase))
+plot fc using (az(column("step"))):(sel(column("step"), column("tip_tor1_deg"))) with lines lw 2 lc rgb lc_c title sprintf("c: 3/rev %.2f deg", cT3_amp), \
+     fd using (az(column("step"))):(sel(column("step"), column("tip_tor1_deg"))) with lines lw 2 lc rgb lc_d title sprintf("d: 3/rev %.2f deg, phase %.0f deg (nose up +)", dT3_amp, wrap(dT3_phase))
 
 set ylabel "tip flap w, blade 1 [mm]"
-plot fc using (az(column("step"))):(sel(column("step"), 1e3 * column("tip_flap1"))) with lines lw 2 lc rgb lc_c title sprintf("c: 1/rev %.1f mm, 3/rev %.1f mm, peak-to-peak %.1f mm", cW1_amp, cW3_amp, cW_max - cW_min), \
-     fd using (az(column("step"))):(sel(column("step"), 1e3 * column("tip_flap1"))) with lines lw 2 lc rgb lc_d title sprintf("d: 1/rev %.1f mm, 3/rev %.1f mm, peak-to-peak %.1f mm", dW1_amp, dW3_amp, dW_max - dW_min)
+plot fc using (az(column("step"))):(sel(column("step"), 1e3 * column("tip_flap1_m"))) with lines lw 2 lc rgb lc_c title sprintf("c: 1/rev %.1f mm, 3/rev %.1f mm, peak-to-peak %.1f mm", cW1_amp, cW3_amp, cW_max - cW_min), \
+     fd using (az(column("step"))):(sel(column("step"), 1e3 * column("tip_flap1_m"))) with lines lw 2 lc rgb lc_d title sprintf("d: 1/rev %.1f mm, 3/rev %.1f mm, peak-to-peak %.1f mm", dW1_amp, dW3_amp, dW_max - dW_min)
 
 set format x "%g"
 set xlabel "azimuth of blade 1 [deg] (0 = downstream, 90 = advancing side)"
 set ylabel "root flap moment, blade 1 [N m]"
-plot fc using (az(column("step"))):(sel(column("step"), column("m_flap1"))) with lines lw 2 lc rgb lc_c title sprintf("c: 3/rev %.0f N m, peak-to-peak %.0f N m", cM3_amp, cM_max - cM_min), \
-     fd using (az(column("step"))):(sel(column("step"), column("m_flap1"))) with lines lw 2 lc rgb lc_d title sprintf("d: 3/rev %.0f N m, peak-to-peak %.0f N m", dM3_amp, dM_max - dM_min)
+plot fc using (az(column("step"))):(sel(column("step"), column("m_flap1_Nm"))) with lines lw 2 lc rgb lc_c title sprintf("c: 3/rev %.0f N m, peak-to-peak %.0f N m", cM3_amp, cM_max - cM_min), \
+     fd using (az(column("step"))):(sel(column("step"), column("m_flap1_Nm"))) with lines lw 2 lc rgb lc_d title sprintf("d: 3/rev %.0f N m, peak-to-peak %.0f N m", dM3_amp, dM_max - dM_min)
 unset multiplot

@@ -4,7 +4,7 @@
 # over the peak-to-peak value of the last revolution, at a few revolutions r.
 #   awk -F, -v spr=60 -v name=b -f periodic.awk run.csv
 BEGIN {
-    ncols = split("tip_flap1 tip_lag1 tip_tor1 m_flap1 m_lag1 fz mx my power v0", want, " ")
+    ncols = split("tip_flap1_m tip_lag1_m tip_tor1_deg m_flap1_Nm m_lag1_Nm fz_N mx_Nm my_Nm power_W v0_m_s", want, " ")
     nchk = split("10 20 50 100 150 200 300 500 1000", chk, " ")
 }
 NR == 1 {
@@ -26,7 +26,7 @@ END {
     if (n < 2 * spr)
         exit 0
     nrev = int(n / spr)
-    head = sprintf("%-10s %12s", name " (" nrev " rev)", "p-p last rev")
+    head = sprintf("%-13s %12s", name " (" nrev " rev)", "p-p last rev")
     for (k = 1; k <= nchk; k++)
         if (chk[k] <= nrev)
             head = head sprintf(" %9s", "rev " chk[k])
@@ -38,7 +38,7 @@ END {
             if (x[j, i] > hi) hi = x[j, i]
         }
         pp = hi - lo
-        line = sprintf("%-10s %12.5g", want[j], pp)
+        line = sprintf("%-13s %12.5g", want[j], pp)
         for (k = 1; k <= nchk; k++) {
             r = chk[k]
             if (r > nrev) continue

@@ -318,7 +318,7 @@ int rk4ref_compare(const scenario_t *sc, unsigned n_model, unsigned n_rk4, unsig
             v0m[n - first] = v0;
             sen[0][n - first] = so->tip_flap[0];
             sen[1][n - first] = so->tip_lag[0];
-            sen[2][n - first] = so->tip_tor[0];
+            sen[2][n - first] = so->tip_tor[0] * (PI / 180.0); /* the record's deg */
         }
     }
     res->max_rhs_mismatch = qmax > 0.0 ? mis / qmax : 0.0;

@@ -1,7 +1,10 @@
 /* sensorcmp - sensor streams and CSVs: decode the firmware's stream, and
  * compare two runs channel by channel (MODEL.md section 13).
  *
- *   sensorcmp decode LOG            firmware console log (H/S lines) -> CSV on stdout
+ *   sensorcmp decode LOG            firmware console log (H/S lines) -> CSV on stdout,
+ *       the header in host_sim's form (name_unit, rotor_sensor_csv_name() of
+ *       struct/sensors.c: the stream's H line names the channels, their units
+ *       come from this tool's catalog; a name it does not know is an error)
  *   sensorcmp compare TEST REF [--tol T] [--rows N]
  *       For every channel: max |TEST - REF| / max |REF| over the first N
  *       rows (all by default), rows matched by position; both files must
@@ -14,6 +17,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+#include "struct/sensors.h"
 
 #define MAX_COLS 128
 #define MAX_ROWS 200000
@@ -54,8 +59,19 @@ static int decode(const char *path)
             }
             if (!cols) {
                 cols = n;
-                for (int i = 0; i < n; i++)
-                    printf(i ? ",%s" : "%s", w[i]);
+                for (int i = 0; i < n; i++) {
+                    int id = 0;
+                    while (id < ROTOR_SENSOR_COUNT && strcmp(rotor_sensor_info[id].name, w[i]))
+                        id++;
+                    char col[48];
+                    if (rotor_sensor_csv_name(id, col, (int)sizeof col) < 0) {
+                        fprintf(stderr, "sensorcmp: stream channel '%s' is not in the catalog\n",
+                                w[i]);
+                        fclose(f);
+                        return 2;
+                    }
+                    printf(i ? ",%s" : "%s", col);
+                }
                 putchar('\n');
             }
         } else if (line[0] == 'S' && line[1] == ' ' && cols) {
@@ -197,7 +213,7 @@ static int compare(const char *test, const char *ref, double tol, int rows)
     printf("sensorcmp: %d rows, %d channels, tolerance %.1e (max |diff| / max |ref|)\n", n, a.cols,
            tol);
     for (int c = 0; c < a.cols; c++)
-        printf("  %-10s %.3e  (max diff %.4g, max |ref| %.6g)%s\n", a.names[r[c].col], r[c].rel,
+        printf("  %-14s %.3e  (max diff %.4g, max |ref| %.6g)%s\n", a.names[r[c].col], r[c].rel,
                r[c].maxdiff, r[c].maxref, r[c].rel <= tol ? "" : "  EXCEEDS");
     free(a.v);
     free(b.v);

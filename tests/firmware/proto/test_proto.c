@@ -592,8 +592,8 @@ static void test_snapshot(void **state)
         assert_int_equal(f->p[6], 2);
         assert_int_equal(f->p[7], 9);
         assert_int_equal(f->p[8], 10);
-        const double psi1 = 55.0 * 2.0 * M_PI / 60.0;
-        assert_true(fabs((double)s->psi - psi1) < 1e-4);
+        const double psi1 = 55.0 * 360.0 / 60.0; /* deg, as the record has it */
+        assert_true(fabs((double)s->psi - psi1) < 1e-4 * 180.0 / M_PI);
         const aero_out_t *a = rotor_aero_out();
         const root_out_t *r = rotor_root_out();
         const modal_blade_t *bl = rotor_config()->blade;

@@ -227,8 +227,8 @@ static void test_collective_step(void **state)
         g_v0[i] = D(s->v0);
         g_t[i] = D(s->fz); /* hub thrust: what a test-stand balance measures */
         g_taero[i] = D(s->thrust);
-        g_th[i] = D(s->pitch[0]);
-        g_tor[i] = D(s->tip_tor[0]);
+        g_th[i] = D(s->pitch[0]) * DEG_D; /* the record's angles are in deg */
+        g_tor[i] = D(s->tip_tor[0]) * DEG_D;
         assert_true(fabs(ta / D(s->thrust) - 1.0) < 1e3 * EPS_REAL); /* the sensor is that sum */
         const double vqs = ta * kmom_k * D(to->inflow.inv_vprime);
         worst_vqs = fmax(worst_vqs, fabs(D(to->inflow.v_qs) - vqs) / fabs(vqs));
@@ -273,7 +273,7 @@ static void test_collective_step(void **state)
     double d_e[ROTOR_N_ELEM], e_e[ROTOR_N_ELEM], tv_sec = 0.0;
     for (int e = 0; e < ROTOR_N_ELEM; e++) {
         const double r = D(b->r_e[e]);
-        const double th = D(rotor_sensors()->pitch[0]) + D(cfg.twist) * (r / R - 0.75) +
+        const double th = D(rotor_sensors()->pitch[0]) * DEG_D + D(cfg.twist) * (r / R - 0.75) +
                           D(ro->x_eval[0][MODAL_FIRST_TORSION].q) * D(tor->shape[e]);
         const double up = v_f * shape[e], du = 0.02, dth = 1e-3;
         aero_section_t s1, s2;

@@ -156,7 +156,7 @@ static void run_case(double th75_deg, int stiff)
     double dth[ROTOR_N_ELEM];
     const modal_mode_t *tor = &cfg.blade->modes[MODAL_FIRST_TORSION];
     for (int e = 0; e < ROTOR_N_ELEM; e++)
-        dth[e] = D(s->tip_tor[0]) * D(tor->shape[e]);
+        dth[e] = D(s->tip_tor[0]) * DEG_D * D(tor->shape[e]); /* record in deg */
 
     /* the largest relative look-up error of c_z at the operating points */
     const aero_out_t *ao = rotor_aero_out();
@@ -182,7 +182,7 @@ static void run_case(double th75_deg, int stiff)
     print_message("hover BEMT, %s build, theta_75 %.1f deg, %s blade: T %.2f N, v0 %.4f m/s, "
                   "tip twist %.4f deg\n",
                   BUILD_NAME, th75_deg, stiff ? "torsion-stiff" : "rotest", D(s->thrust), D(s->v0),
-                  D(s->tip_tor[0]) / DEG_D);
+                  D(s->tip_tor[0]));
     print_message("  closed form C_T %.6f lambda %.6f | quadrature %+.3f %% trig %+.3f %% both "
                   "%+.3f %% (C_T) | elastic twist %+.3f %% | table err %.1e\n",
                   cf.ct, cf.lambda, 100 * (qd.ct / cf.ct - 1), 100 * (tr.ct / cf.ct - 1),
@@ -380,7 +380,7 @@ static hover_model_t hover_model(const rotor_config_t *cfg, double th75_deg, uns
     for (int e = 0; e < ROTOR_N_ELEM; e++) {
         m.v[e] = D(ao->v_i[0][e]);
         m.fz[e] = D(ao->f_z[0][e]);
-        m.phi[e] = D(s->tip_tor[0]) * D(tor->shape[e]);
+        m.phi[e] = D(s->tip_tor[0]) * DEG_D * D(tor->shape[e]);
     }
     const double R = D(cfg->blade->R);
     m.v_ideal = sqrt(m.t / (2.0 * D(cfg->rho) * PI_D * R * R));
@@ -461,7 +461,7 @@ static void test_hover_refresh(void **state)
         const modal_mode_t *tor = &cfg.blade->modes[MODAL_FIRST_TORSION];
         double phi[ROTOR_N_ELEM];
         for (int e = 0; e < ROTOR_N_ELEM; e++)
-            phi[e] = D(s->tip_tor[0]) * D(tor->shape[e]);
+            phi[e] = D(s->tip_tor[0]) * DEG_D * D(tor->shape[e]);
         const bemt_t b = bemt_solve(&cfg, 12.0 * DEG_D, phi);
         const double dt = D(s->thrust) / b.t - 1.0, dp = D(s->power) / b.p - 1.0;
         print_message("hover 8 -> 12 deg, %s build, %s: T %.2f N, P %.1f W | BEMT T %.2f N, "

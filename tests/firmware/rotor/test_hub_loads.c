@@ -101,7 +101,7 @@ static void sample(rev_t *m, double w, int first)
     const double a = sqrt(1.4 * 287.05 * D(cfg->temperature));
     double px = 0.0, py = 0.0;
     for (int k = 0; k < ROTOR_N_BLADES; k++) {
-        const double psi = D(s->psi) + k * PI_D / 2.0, c = cos(psi), sn = sin(psi);
+        const double psi = D(s->psi) * DEG_D + k * PI_D / 2.0, c = cos(psi), sn = sin(psi);
         const modal_state_t *x = ro->x_eval[k];
         double q_in = 0.0, qd_in = 0.0; /* sum_lag q int m phi, q' int m phi */
         for (int i = MODAL_FIRST_LAG; i < MODAL_FIRST_LAG + MODAL_N_LAG; i++) {
@@ -137,7 +137,7 @@ static void sample(rev_t *m, double w, int first)
             m->fxa += w * (fr * c - fy * dr * sn);
             m->fya += w * (fr * sn + fy * dr * c);
             /* section pitch; chord-axis loads N, X; D|U| = a (N Ma_z - X Ma_x) */
-            const double th = D(s->pitch[k]) + D(cfg->twist) * (r / D(b->R) - 0.75) +
+            const double th = D(s->pitch[k]) * DEG_D + D(cfg->twist) * (r / D(b->R) - 0.75) +
                               D(x[MODAL_FIRST_TORSION].q) *
                                   D(b->modes[MODAL_FIRST_TORSION].shape[e]);
             const double ct = cos(th), st = sin(th);

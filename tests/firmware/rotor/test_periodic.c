@@ -167,7 +167,7 @@ static void test_periodic_mu03(void **state)
             const double ord = (double)thrust_harm_orders[o];
             double a = 0.0, b = 0.0;
             for (unsigned j = 0; j < n; j++) {
-                const double x = g_rec[1][j][CH_FX + s], psi = g_rec[1][j][1];
+                const double x = g_rec[1][j][CH_FX + s], psi = g_rec[1][j][1] * DEG_D; /* deg */
                 a += x * cos(ord * psi);
                 b += x * sin(ord * psi);
             }

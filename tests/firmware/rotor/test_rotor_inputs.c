@@ -32,7 +32,7 @@ static void test_latest_input_wins_and_bad_input_changes_nothing(void **state)
     assert_memory_equal(&got, &b, sizeof got);
     const double per_step = D(cfg.rates.pitch) * D(rotor_step_seconds());
     const double want = 6 * DEG_D + per_step + per_step * cos(6 * DEG_D);
-    assert_true(fabs(D(rotor_sensors()->pitch[0]) - want) < 1e-6);
+    assert_true(fabs(D(rotor_sensors()->pitch[0]) * DEG_D - want) < 1e-6); /* record in deg */
 }
 
 int main(void)

@@ -268,7 +268,7 @@ static void test_revolution_means(void **state)
         mmx = fmax(mmx, fabs(D(r->mx)));
         mpw = fmax(mpw, fabs(D(r->power)));
         for (int k = 0; k < 4; k++) {
-            const double p = D(r->psi) + k * PI_D / 2;
+            const double p = D(r->psi) * DEG_D + k * PI_D / 2; /* psi in deg */
             f0 += D(r->tip_flap[k]) / 4;
             f1c += D(r->tip_flap[k]) * cos(p) / 2;
             f1s += D(r->tip_flap[k]) * sin(p) / 2;

@@ -67,12 +67,12 @@ static inline check_means_t check_average(unsigned revs)
         c.my += D(s->my);
         c.power += D(s->power);
         for (int k = 0; k < ROTOR_N_BLADES; k++) {
-            const double psi_k = D(s->psi) + 2.0 * PI_D * k / ROTOR_N_BLADES;
+            const double psi_k = D(s->psi) * DEG_D + 2.0 * PI_D * k / ROTOR_N_BLADES;
             c.beta_1c += 2.0 / ROTOR_N_BLADES * D(s->tip_flap[k]) * cos(psi_k);
             c.beta_1s += 2.0 / ROTOR_N_BLADES * D(s->tip_flap[k]) * sin(psi_k);
         }
-        c.b1_1c += 2.0 * D(s->tip_flap[0]) * cos(D(s->psi));
-        c.b1_1s += 2.0 * D(s->tip_flap[0]) * sin(D(s->psi));
+        c.b1_1c += 2.0 * D(s->tip_flap[0]) * cos(D(s->psi) * DEG_D); /* psi in deg */
+        c.b1_1s += 2.0 * D(s->tip_flap[0]) * sin(D(s->psi) * DEG_D);
     }
     const double k = 1.0 / (revs * n);
     c.fx *= k;
