@@ -1,35 +1,48 @@
 #!/bin/sh
 # figures.sh - the rotor figures of docs/ROTOR.md from host_sim runs.
 #
-#   tools/plots/figures.sh [--host-sim PATH] [--out DIR] [--keep DIR] [--reference]
+#   tools/plots/figures.sh [--host-sim PATH] [--out DIR] [--keep DIR] [--reference] [--data-only]
 #
 # Runs host_sim for each case into a scratch directory (CSV, one row per
 # step), runs the gnuplot scripts tools/plots/*.gp on the CSVs and writes
 #   DIR/collective_step.png  scenario a, 40 rev: the collective step
 #   DIR/mu03_steady.png      scenario b, 200 rev: last three revolutions
 #   DIR/hart_3rev.png        scenarios c and d, 300 rev: last revolution
+#   DIR/figures.sha256       what the figures are drawn from: the SHA-256 of
+#                            each case's CSV and of each script that draws
 # and prints the figures' key numbers and how periodic the long runs are
 # (tools/plots/periodic.awk). Defaults: --host-sim build/host_sim,
-# --out docs/img. --keep DIR keeps the CSVs in DIR instead of a temporary
-# directory. --reference runs the double-precision build (host_sim_ref must
-# have been built: make all). `make figures` runs this script.
+# --out build/figures (the committed copies in docs/img are written only by
+# `make figures-update`). --keep DIR keeps the CSVs in DIR instead of a
+# temporary directory. --reference runs the double-precision build
+# (host_sim_ref must have been built: make all). --data-only: the runs and
+# DIR/figures.sha256 only, no gnuplot (`make figures-check` compares that
+# manifest with docs/img/figures.sha256).
+#
+# Why a manifest of the data and not the PNGs: gnuplot and cairo versions
+# draw the same data into different bytes, so a PNG comparison would fail on
+# another machine with nothing changed; the CSVs are the exact output of the
+# model (bit-exact from run to run, as the tests/golden hashes assume), and
+# the scripts are the rest of what decides the picture.
 set -eu
 
 here=$(cd "$(dirname "$0")" && pwd)
 host_sim=build/host_sim
-out=docs/img
+out=build/figures
 keep=
 ref=
+data_only=0
 while [ $# -gt 0 ]; do
     case "$1" in
     --host-sim) host_sim=$2; shift 2 ;;
     --out) out=$2; shift 2 ;;
     --keep) keep=$2; shift 2 ;;
     --reference) ref=--reference; shift ;;
-    *) echo "usage: $0 [--host-sim PATH] [--out DIR] [--keep DIR] [--reference]" >&2; exit 2 ;;
+    --data-only) data_only=1; shift ;;
+    *) echo "usage: $0 [--host-sim PATH] [--out DIR] [--keep DIR] [--reference] [--data-only]" >&2; exit 2 ;;
     esac
 done
-command -v gnuplot >/dev/null || { echo "figures.sh: gnuplot not found" >&2; exit 1; }
+[ "$data_only" = 1 ] || command -v gnuplot >/dev/null || { echo "figures.sh: gnuplot not found" >&2; exit 1; }
 [ -x "$host_sim" ] || { echo "figures.sh: no $host_sim (make $host_sim)" >&2; exit 1; }
 
 if [ -n "$keep" ]; then
@@ -46,14 +59,30 @@ mkdir -p "$out"
 STEPS_PER_REV=60
 run() {  # scenario revs
     echo "figures.sh: host_sim --scenario $1 --revs $2 $ref" >&2
+    # stdin from /dev/null: host_sim reads console commands from it
     "$host_sim" $ref --scenario "$1" --revs "$2" --steps-per-rev $STEPS_PER_REV \
-        --csv "$dir/$1.csv" --quiet >"$dir/$1.log" 2>&1 ||
+        --csv "$dir/$1.csv" --quiet </dev/null >"$dir/$1.log" 2>&1 ||
         { cat "$dir/$1.log" >&2; exit 1; }
 }
 run a 40
 run b 200
 run c 300
 run d 300
+
+# the manifest: data first, then every script that shapes the figures
+manifest=$out/figures.sha256
+{
+    for c in a b c d; do
+        echo "$(sha256sum < "$dir/$c.csv" | cut -d' ' -f1)  data/$c.csv"
+    done
+    for f in collective_step.gp mu03_steady.gp hart_3rev.gp harmonic.gp; do
+        echo "$(sha256sum < "$here/$f" | cut -d' ' -f1)  tools/plots/$f"
+    done
+} > "$manifest"
+if [ "$data_only" = 1 ]; then
+    echo "figures.sh: wrote $manifest"
+    exit 0
+fi
 
 gp() {  # script, then name=value pairs
     s=$1; shift
@@ -70,4 +99,4 @@ echo "figures.sh: periodicity of the last revolutions (max |x(psi) - x(psi - 360
 for c in b c d; do
     awk -F, -v spr=$STEPS_PER_REV -v name="$c" -f "$here/periodic.awk" "$dir/$c.csv"
 done
-echo "figures.sh: wrote $out/collective_step.png $out/mu03_steady.png $out/hart_3rev.png"
+echo "figures.sh: wrote $out/collective_step.png $out/mu03_steady.png $out/hart_3rev.png $manifest"

@@ -1,8 +1,25 @@
-# plots: the rotor figures of docs/ROTOR.md (docs/img/collective_step.png,
+# plots: the rotor figures of docs/ROTOR.md (collective_step.png,
 # mu03_steady.png, hart_3rev.png) from host_sim runs, with gnuplot.
-# `make figures`; not part of `make test`. FIGURES_OPTS is passed to the
-# script (e.g. FIGURES_OPTS=--reference after `make all`, or --keep DIR).
+#   make figures         draws them into $(BUILD)/figures (never into docs/)
+#   make figures-update  draws them and copies them, with the manifest of what
+#                        they are drawn from (figures.sha256), into docs/img
+#   make figures-check   are the committed figures those of this tree? The
+#                        manifest of the CSVs and scripts against
+#                        docs/img/figures.sha256 (no gnuplot; part of make test
+#                        as tests/tools/plots/test_figures_sync.sh)
+# FIGURES_OPTS is passed to the script by `make figures` only (e.g. --keep DIR,
+# --reference); figures-update and the check use the float build, as the
+# committed figures do.
 FIGURES_OPTS ?=
+FIGURES_DIR  := $(BUILD)/figures
+FIGURE_FILES := collective_step.png mu03_steady.png hart_3rev.png figures.sha256
 figures: $(HOST_SIM)
-	tools/plots/figures.sh --host-sim $(HOST_SIM) --out docs/img $(FIGURES_OPTS)
-.PHONY: figures
+	tools/plots/figures.sh --host-sim $(HOST_SIM) --out $(FIGURES_DIR) $(FIGURES_OPTS)
+figures-update: $(HOST_SIM)
+	tools/plots/figures.sh --host-sim $(HOST_SIM) --out $(FIGURES_DIR)
+	cp $(addprefix $(FIGURES_DIR)/,$(FIGURE_FILES)) docs/img/
+	@echo "figures-update: $(FIGURE_FILES) copied into docs/img; commit them"
+figures-check: $(if $(VARIANT),,$(HOST_SIM))
+	@RTROTOR_BUILD_ROOT=$(BUILD) tests/tools/plots/test_figures_sync.sh
+TEST_SCRIPTS += tests/tools/plots/test_figures_sync.sh
+.PHONY: figures figures-update figures-check
