@@ -3,7 +3,7 @@
 #   make setup    install the Debian packages the project needs (idempotent)
 #   make test     build everything and run every test
 #   make run      run the firmware under QEMU in real time
-#   make size     flash and RAM use of the firmware
+#   make size     flash and RAM use of every board's firmware (hex, decimal, %)
 #   make flash    write the firmware to a connected board (BOARD=stm32f405)
 #   make tables   regenerate the committed ROM tables
 #   make lint     static analysis: cppcheck, clang-tidy, gcc -fanalyzer (tools/lint)
@@ -143,9 +143,12 @@ $(ARM_DIR)/rtrotor.hex: $(ELF)
 
 firmware: $(ELF) $(ARM_DIR)/rtrotor.bin $(ARM_DIR)/rtrotor.hex
 
-size: $(ELF)
-	@$(ARM_SIZE) -A $< | awk 'NR>2 && $$1 !~ /^\.(debug|ARM\.attr|comment)/ && $$2>0 {print}'
-	@tools/fw_size.sh $(ELF)
+# Flash and RAM of every board's image (this board and TEST_BOARDS): text,
+# data, bss in hex and decimal, % of the board's flash and RAM, no debug
+# sections (tools/fw_size.sh).
+SIZE_BOARDS := $(sort $(BOARD) $(TEST_BOARDS))
+size: $(ELF) board-images
+	@$(foreach b,$(SIZE_BOARDS),tools/fw_size.sh $(BUILD)/arm/$(b)$(VSUF)/rtrotor.elf $(b) &&) true
 
 # ---------------------------------------------------------------------------
 # Host builds of the same firmware sources

@@ -11,3 +11,6 @@ heap-probe: $(ARM_OBJS) $(ARM_DIR)/tests/elf/uses_malloc.o
 # The worst-case stack (GCC's -fstack-usage/-fcallgraph-info frames along the
 # deepest interrupt and background chains) within linker/<board>.ld's reserve.
 BOARD_TEST_SCRIPTS += tests/elf/test_stack.sh
+
+# make size (tools/fw_size.sh) against the section headers and linker/<board>.ld.
+BOARD_TEST_SCRIPTS += tests/elf/test_size.sh
