@@ -12,7 +12,10 @@
 #               second lines come once per second; without --icount the
 #               virtual clock follows the host clock and the step costs are
 #               QEMU's emulation speed on this host. After S host seconds
-#               the console gets "stats" and "exit 0".
+#               the console gets "stats" and "exit 0". After every `stats`
+#               line a `load` line names the two loads (see "Load" below):
+#               emu_mean_pct / emu_max_pct, the step on that virtual core,
+#               and est_mean_pct, the board's from the cycle model.
 # --icount N    deterministic mode: every instruction advances virtual time
 #               by 2^N ns and idle time is skipped (sleep=off); the console
 #               gets "stop-after S", so the firmware ends itself after S
@@ -27,11 +30,26 @@
 #               matching the extended regex RE: a bound in the guest's own
 #               (virtual) time, however fast the host is. Lines the guest
 #               printed after the Nth may follow; cut them off if they matter.
-# --timeout SEC host-time bound: only a guard against a hung run (default 120).
+# --timeout SEC host-time bound: only a guard against a hung run (default 120;
+#               with --realtime at least S + 60).
 # Exit status: the firmware's semihosting exit status (124 on timeout).
+# Every child of this script (QEMU, the console feeder, the output follower)
+# ends within 50 ms of QEMU, so a pipe on stdout or stderr closes with the
+# run (`make run | tee log`, `qemu_run.sh ... 2>&1 | cat`).
+#
+# Load. The firmware's stats lines give the step's time as a share of the
+# period on the machine it runs on: here QEMU's virtual core (2^-N
+# instructions per ns under -icount shift=N, 125 MIPS at N = 3), which is not
+# the board. Its `load` line puts that figure (emu_*) beside the board's
+# estimate: est_mean_pct = 100 x step cycles x rate_hz / core clock, the step
+# cycles being the Cortex-M4 cycle model's (make profile, tools/cyclest) as
+# committed in tools/board_load.txt with docs/PERFORMANCE.md, the core clock
+# the one the firmware reports (the stm32f405's `clock:` line: PLL 168 MHz,
+# or the 16 MHz HSI if the crystal failed) or else the board's in
+# tools/board_load.txt. Printing it adds no work to the step.
 set -euo pipefail
 
-board=mps2-an386; elf=""; icount=""; seconds=3; realtime=0; input=""; tmo=120; noinput=0
+board=mps2-an386; elf=""; icount=""; seconds=3; realtime=0; input=""; tmo=""; noinput=0
 until_n=""; until_re=""
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -48,6 +66,10 @@ while [ $# -gt 0 ]; do
   esac
 done
 [ -n "$elf" ] || { echo "qemu_run.sh: --elf required" >&2; exit 2; }
+if [ -z "$tmo" ]; then
+  tmo=120
+  [ "$realtime" = 1 ] && tmo=$(awk -v s="$seconds" 'BEGIN { t = int(s) + 61; print (t > 120 ? t : 120) }')
+fi
 command -v qemu-system-arm >/dev/null || { echo "qemu_run.sh: qemu-system-arm missing: run 'make setup'" >&2; exit 2; }
 
 # gate=1: hold the console input back until the firmware has printed its
@@ -69,10 +91,25 @@ elif [ -n "$icount" ]; then
   args+=(-icount "shift=$icount,align=off,sleep=off")
 fi
 
+# alive: QEMU (the timeout wrapping it) is still running.
+alive() { kill -0 "$qpid" 2>/dev/null; }
+# now_us: the wall clock in microseconds (bash's EPOCHREALTIME).
+now_us() { local t=${EPOCHREALTIME//[.,]/}; echo $((10#$t)); }
+# nap S: S seconds (fractional allowed) of wall time, or until QEMU ends.
+# Slept in 50 ms slices, so no sleep of this script outlives the run by more
+# than that: a long `sleep` here would keep the script's stdout and stderr
+# (a pipe in `make run | tee log` or `... 2>&1 | cat`) open after the run.
+nap() {
+  local end
+  end=$(( $(now_us) + $(awk -v s="$1" 'BEGIN { printf "%d", s * 1e6 }') ))
+  while [ "$(now_us)" -lt "$end" ] && alive; do sleep 0.05; done
+}
+
 feed() {
   if [ "$gate" = 1 ] && [ "$noinput" = 0 ]; then
     local i=0
     until grep -q '^rtrotor: ' "$log" 2>/dev/null; do
+      alive || return 0
       sleep 0.02; i=$((i + 1)); [ "$i" -lt $((tmo * 50)) ] || break
     done
   fi
@@ -80,11 +117,45 @@ feed() {
   if [ "$noinput" = 1 ]; then
     :
   elif [ "$realtime" = 1 ]; then
-    sleep "$seconds"; echo "stats"; echo "exit 0"
+    nap "$seconds"; echo "stats"; echo "exit 0"
   else
     echo "stop-after $seconds"
   fi
-  sleep "$tmo"   # hold the line open; killed when QEMU ends
+  # hold the line open (QEMU must not see end of file) until QEMU ends
+  while alive; do sleep 0.05; done
+}
+
+# load_lines: the guest's output with a `load` line after each stats line
+# (see "Load" above).
+here=$(cd "$(dirname "$0")" && pwd)
+load_lines() {
+  local cycles clock core
+  cycles=$(awk '$1 == "step_cycles" { print $2 }' "$here/board_load.txt")
+  clock=$(awk -v b="$board" '$1 == b { print $2 }' "$here/board_load.txt")
+  if [ -n "$icount" ]; then
+    core="QEMU virtual core $(awk -v n="$icount" 'BEGIN { printf "%g", 1000 / 2 ^ n }') MIPS, -icount shift=$icount"
+  else
+    core="QEMU without -icount: this host's emulation speed"
+  fi
+  echo "qemu_run.sh: load lines: emu_* = the step on the $core (not a board);" \
+       "est_mean_pct = $board's cycle-model estimate, $cycles cycles/step (tools/board_load.txt, docs/PERFORMANCE.md)"
+  awk -v board="$board" -v clock_hz="$clock" -v cycles="$cycles" -v core="$core" '
+    function key(k,   i, kv) {
+      for (i = 1; i <= NF; i++) { split($i, kv, "="); if (kv[1] == k) return kv[2] }
+      return ""
+    }
+    { print; fflush() }
+    /^clock: / && match($0, /(core|PLL|HSI) [0-9]+ MHz/) {
+      split(substr($0, RSTART, RLENGTH), w, " "); clock_hz = w[2] * 1e6; clock_src = "as the firmware reports"
+    }
+    /^stats / && key("rate_hz") != "" && key("period") > 0 {
+      rate = key("rate_hz"); period = key("period")
+      est = clock_hz > 0 ? sprintf("%.1f", 100 * cycles * rate / clock_hz) : "-"
+      printf "load emu_mean_pct=%.2f emu_max_pct=%s [%s] est_mean_pct=%s [%s at %g MHz%s: %d cycles/step x %d Hz, Cortex-M4 cycle model]\n", \
+        100 * key("mean") / period, key("max_pct"), core, est, board, clock_hz / 1e6, \
+        clock_src != "" ? " " clock_src : "", cycles, rate
+      fflush()
+    }'
 }
 
 # The console input goes through a FIFO held open by the feeder, so QEMU
@@ -95,12 +166,16 @@ mkfifo "$fifo"
 log=$(mktemp /tmp/rtrotor-out.XXXXXX)
 trap 'rm -f "$fifo" "$log"; [ -n "${fpid:-}" ] && kill "$fpid" 2>/dev/null; true' EXIT
 tpid=""
-if [ "$gate" = 1 ] || [ -n "$until_n" ]; then
+if [ "$gate" = 1 ] || [ -n "$until_n" ] || [ "$realtime" = 1 ]; then
   # the guest's output goes to $log, where the feeder looks for the banner,
-  # and from there to stdout
+  # and from there to stdout (with --realtime through load_lines)
   timeout "$tmo" qemu-system-arm "${args[@]}" < "$fifo" > "$log" &
   qpid=$!
-  tail -n +1 -s 0.05 -f --pid="$qpid" "$log" &
+  if [ "$realtime" = 1 ]; then
+    tail -n +1 -s 0.05 -f --pid="$qpid" "$log" | load_lines &
+  else
+    tail -n +1 -s 0.05 -f --pid="$qpid" "$log" &
+  fi
   tpid=$!
 else
   timeout "$tmo" qemu-system-arm "${args[@]}" < "$fifo" &
@@ -112,17 +187,19 @@ set +e
 if [ -n "$until_n" ]; then
   # watch the guest's output; the run is over at the Nth matching line
   until [ "$(grep -cE "$until_re" "$log")" -ge "$until_n" ]; do
-    kill -0 "$qpid" 2>/dev/null || break
+    alive || break
     sleep 0.05
   done
   if [ "$(grep -cE "$until_re" "$log")" -ge "$until_n" ]; then
     kill "$qpid" 2>/dev/null
     wait "$qpid"
     wait "$tpid"
+    wait "$fpid"
     exit 0
   fi
 fi
 wait "$qpid"
 rc=$?
 [ -n "$tpid" ] && wait "$tpid"
+wait "$fpid"   # it ends by itself within 50 ms of QEMU (feed)
 exit "$rc"
