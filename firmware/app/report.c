@@ -103,13 +103,14 @@ void report_print_rotor(void)
     fmt_real(&f, s->mx, 1);
     fmt_str(&f, " my_Nm=");
     fmt_real(&f, s->my, 1);
-    fmt_str(&f, " power_kW=");
-    fmt_real(&f, s->power * RC(0.001), 2);
-    fmt_str(&f, " tip_flap_mm=");
-    fmt_real(&f, s->tip_flap[0] * RC(1000.0), 2);
-    fmt_str(&f, " tip_lag_mm=");
-    fmt_real(&f, s->tip_lag[0] * RC(1000.0), 2);
-    fmt_str(&f, " v0_ms=");
+    /* the record's own units, as in its CSV columns (one unit per kind) */
+    fmt_str(&f, " power_W=");
+    fmt_real(&f, s->power, 0);
+    fmt_str(&f, " tip_flap1_m=");
+    fmt_real(&f, s->tip_flap[0], 5);
+    fmt_str(&f, " tip_lag1_m=");
+    fmt_real(&f, s->tip_lag[0], 5);
+    fmt_str(&f, " v0_m_s=");
     fmt_real(&f, s->v0, 3);
     fmt_str(&f, " mu=");
     fmt_real(&f, s->mu, 3);

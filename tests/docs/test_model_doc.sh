@@ -41,7 +41,7 @@ err() {
 # record in deg; until sensors.h says deg too, "rad" there is accepted for
 # these three and reported. Once sensors.h says deg this list is inert (the
 # comparison is exact) and can be emptied.
-TRANSITIONAL_DEG="psi tip_tor pitch"
+TRANSITIONAL_DEG=""
 
 # awk library: a tokenizer for C expressions and table cells. tok(s) fills
 # T[1..n] (text) and K[1..n] (n number, i identifier, p punctuation); a minus

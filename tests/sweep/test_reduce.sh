@@ -87,8 +87,8 @@ check() {
             w["mx_4rev_amp_Nm"] = 80; w["mx_4rev_c_Nm"] = 0; w["mx_4rev_s_Nm"] = 80
             w["my_4rev_amp_Nm"] = sqrt(60 * 60 + 20 * 20); w["my_4rev_c_Nm"] = 60; w["my_4rev_s_Nm"] = 20
             w["fx_4rev_amp_N"] = 0; w["mz_4rev_amp_Nm"] = 0
-            w["tip_flap_mean_mm"] = 10; w["tip_flap_1c_mm"] = 20; w["tip_flap_1s_mm"] = 5
-            w["tip_lag_mean_mm"] = -2; w["tip_tor_mean_deg"] = -1.5
+            w["tip_flap_mean_m"] = 0.010; w["tip_flap_1c_m"] = 0.020; w["tip_flap_1s_m"] = 0.005
+            w["tip_lag_mean_m"] = -0.002; w["tip_tor_mean_deg"] = -1.5
             w["m_flap1_mean_Nm"] = 100; w["m_flap1_osc_Nm"] = 50; w["m_lag1_osc_Nm"] = 0
             w["thrust_N"] = 3001; w["v0_m_s"] = 1.8; w["mu_mean"] = 0.3; w["lambda_mean"] = 0.008
             bad = 0

@@ -95,7 +95,7 @@ function find(name, units, angle,    i, h, suf, n, k, u, hit, ok) {
 function header() {
     h = "rev_first_step,rev_last_step,mu_mean,lambda_mean,v0_m_s,thrust_N,power_W"
     h = h ",fx_N,fy_N,fz_N,mx_Nm,my_Nm,mz_Nm"
-    h = h ",tip_flap_mean_mm,tip_flap_1c_mm,tip_flap_1s_mm,tip_lag_mean_mm,tip_tor_mean_deg"
+    h = h ",tip_flap_mean_m,tip_flap_1c_m,tip_flap_1s_m,tip_lag_mean_m,tip_tor_mean_deg"
     h = h ",m_flap1_mean_Nm,m_flap1_osc_Nm,m_lag1_mean_Nm,m_lag1_osc_Nm"
     h = h ",m_tor1_mean_Nm,m_tor1_osc_Nm,f_link1_mean_N,f_link1_osc_N"
     for (q = 1; q <= 6; q++)
@@ -240,8 +240,8 @@ END {
     o = o "," out(m["thrust"] / n) "," out(m["power"] / n)
     for (q = 1; q <= 6; q++)
         o = o "," out(m[HUB[q]] / n)
-    o = o "," out(flap0 / n * 1e3) "," out(flap1c / n * 1e3) "," out(flap1s / n * 1e3)
-    o = o "," out(lag0 / n * 1e3) "," out(tor0 / n * 180 / PI)
+    o = o "," out(flap0 / n) "," out(flap1c / n) "," out(flap1s / n)
+    o = o "," out(lag0 / n) "," out(tor0 / n * 180 / PI)
     for (k = 6; k <= 9; k++)
         o = o "," out(m[names[k]] / n) "," out((hi[names[k]] - lo[names[k]]) / 2)
     for (q = 1; q <= 6; q++) {
