@@ -38,6 +38,7 @@ static link_frame_t g_snap, g_reply, g_tel, g_next;
 static int g_snap_new;
 
 static char g_ch[LINK_MAX_CHANNELS][32];
+static char g_ch_unit[LINK_MAX_CHANNELS][16];
 static unsigned g_n_ch;
 
 void link_set_name(const char *name)
@@ -394,8 +395,11 @@ void link_read_catalog(void)
             const unsigned id = f->p[at];
             const char *name = (const char *)&f->p[at + PW_CAT_NAME];
             const char *unit = name + strlen(name) + 1;
-            if (id < LINK_MAX_CHANNELS)
+            if (id < LINK_MAX_CHANNELS) {
                 snprintf(g_ch[id], sizeof g_ch[id], "%.*s", (int)sizeof g_ch[id] - 1, name);
+                snprintf(g_ch_unit[id], sizeof g_ch_unit[id], "%.*s", (int)sizeof g_ch_unit[id] - 1,
+                         unit);
+            }
             at = (size_t)(unit + strlen(unit) + 1 - (const char *)f->p);
         }
         first += f->p[PW_PAGE_COUNT];
@@ -414,6 +418,11 @@ int link_channel(const char *name)
 const char *link_channel_name(unsigned id)
 {
     return id < LINK_MAX_CHANNELS ? g_ch[id] : "?";
+}
+
+const char *link_channel_unit(unsigned id)
+{
+    return id < LINK_MAX_CHANNELS ? g_ch_unit[id] : "?";
 }
 
 unsigned link_channel_count(void)

@@ -90,11 +90,13 @@ typedef struct {
 } link_rx_stats_t;
 void link_rx_stats(link_rx_stats_t *s);
 
-/* Channel catalog: names by id; link_channel() gives an id or -1. */
+/* Channel catalog: names and units (as the firmware reports them) by id;
+ * link_channel() gives an id or -1. */
 #define LINK_MAX_CHANNELS 256
 void link_read_catalog(void);
 int link_channel(const char *name);
 const char *link_channel_name(unsigned id);
+const char *link_channel_unit(unsigned id);
 unsigned link_channel_count(void);
 
 #endif
