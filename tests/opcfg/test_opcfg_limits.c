@@ -1,0 +1,100 @@
+/* test_opcfg_limits.c - opcfg's copy of the operator-input limits
+ * (tools/opcfg/opcfg.c) against the function that enforces them in the
+ * firmware, pitch_validate() (firmware/pitch/pitch.c), which has no header
+ * constants to share. Each limit, converted as a client sends it
+ * ((float)(value * to_si)), must be accepted, and the next single-precision
+ * value beyond it refused: the two agree to the last bit of the f32 the
+ * protocol carries. No tolerance to choose: the comparison is exact. */
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+#include "opcfg/opcfg.h"
+
+static pitch_in_t neutral(void)
+{
+    pitch_in_t in;
+    memset(&in, 0, sizeof in);
+    return in;
+}
+
+static real_t *field(pitch_in_t *in, unsigned k)
+{
+    real_t *const f[OPCFG_IN_COUNT] = {
+        [OPCFG_IN_TUNNEL] = &in->target.v_tunnel,    [OPCFG_IN_SHAFT] = &in->target.alpha_s,
+        [OPCFG_IN_COLLECTIVE] = &in->target.theta_0, [OPCFG_IN_CYCLIC_C] = &in->target.theta_1c,
+        [OPCFG_IN_CYCLIC_S] = &in->target.theta_1s,
+    };
+    return f[k];
+}
+
+static int valid_with(real_t *(*at)(pitch_in_t *, unsigned), unsigned k, float v)
+{
+    pitch_in_t in = neutral();
+    *at(&in, k) = (real_t)v;
+    return pitch_validate(&in) == 0;
+}
+
+/* the limit accepted, the next f32 outwards refused */
+static void check_limit(real_t *(*at)(pitch_in_t *, unsigned), unsigned k, double limit,
+                        double to_si, float outwards, const char *what)
+{
+    const float x = (float)(limit * to_si);
+    if (!valid_with(at, k, x))
+        fail_msg("%s: %g (f32 %.9g) refused by pitch_validate", what, limit, (double)x);
+    const float beyond = nextafterf(x, outwards);
+    if (valid_with(at, k, beyond))
+        fail_msg("%s: the f32 beyond %g (%.9g) accepted by pitch_validate", what, limit,
+                 (double)beyond);
+}
+
+static void test_operator_limits(void **state)
+{
+    (void)state;
+    for (unsigned k = 0; k < OPCFG_IN_COUNT; k++) {
+        const opcfg_input_info_t *in = &opcfg_inputs[k];
+        check_limit(field, k, in->min, in->to_si, -INFINITY, in->key);
+        check_limit(field, k, in->max, in->to_si, INFINITY, in->key);
+    }
+}
+
+static real_t *amp(pitch_in_t *in, unsigned s)
+{
+    in->harmonic[s].order = 4;
+    return &in->harmonic[s].amplitude;
+}
+
+static real_t *phase(pitch_in_t *in, unsigned s)
+{
+    in->harmonic[s].order = 4;
+    return &in->harmonic[s].phase;
+}
+
+static void test_harmonic_limits(void **state)
+{
+    (void)state;
+    for (unsigned s = 0; s < OPCFG_N_HARMONICS; s++) {
+        check_limit(amp, s, 0.0, OPCFG_DEG, -INFINITY, "harmonic amplitude");
+        check_limit(amp, s, opcfg_harm_amp_max_deg, OPCFG_DEG, INFINITY, "harmonic amplitude");
+        check_limit(phase, s, -opcfg_harm_phase_max_deg, OPCFG_DEG, -INFINITY, "harmonic phase");
+        check_limit(phase, s, opcfg_harm_phase_max_deg, OPCFG_DEG, INFINITY, "harmonic phase");
+        pitch_in_t in = neutral();
+        in.harmonic[s].order = PITCH_MAX_ORDER;
+        assert_int_equal(pitch_validate(&in), 0);
+        in.harmonic[s].order = PITCH_MAX_ORDER + 1;
+        assert_int_not_equal(pitch_validate(&in), 0);
+    }
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_operator_limits),
+        cmocka_unit_test(test_harmonic_limits),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
