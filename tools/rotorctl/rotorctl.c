@@ -1,421 +1,233 @@
 /* rotorctl - operator client of the binary protocol (docs/ROTORCTL.md).
  *
- *   rotorctl [--spawn SIM [SIM ARGS...] -- | --tcp HOST:PORT] SCRIPT
- *   rotorctl plot LOG.csv OUT.png XCOL YCOL [YCOL...]
+ *   rotorctl [-i] --spawn SIM [SIM ARGS...] -- SCRIPT
+ *   rotorctl [-i] --tcp HOST:PORT SCRIPT
+ *   rotorctl plot [--dry-run] LOG.csv OUT.png XCOL YCOL [YCOL...]
  *
  * Attaches to host_sim (spawned on pipes, or its --tcp socket) or to the
- * firmware under QEMU (-serial tcp:127.0.0.1:PORT,server=on,wait=off),
- * switches the console to binary and runs the commands of SCRIPT ("-" for
- * stdin), one per line, '#' comments:
- *
- *   mode ic|operate|hold
- *   tunnel M_PER_S | tilt DEG | collective DEG | cyclic_c DEG | cyclic_s DEG
- *   harmonic SLOT ORDER AMP_DEG PHASE_DEG
- *   param NAME VALUE
- *   channels NAME[,NAME...]       (telemetry selection, f32)
- *   decimation N
- *   log FILE FRAMES               (FRAMES telemetry frames to CSV, names as header)
- *   skip FRAMES                   (read and discard telemetry frames)
- *   stats
- *
- * Every command's reply is printed ("ok" or the NAK's code and reason); a
- * NAK makes the exit status 1 (the script goes on).
- */
+ * firmware under QEMU (-serial tcp:...), switches the console to binary,
+ * reads the channel catalog and the parameter table, and runs the commands
+ * of SCRIPT ("-" for stdin), one per line. Interactive (SCRIPT "-" on a
+ * terminal, or -i): a prompt, and a failed command is reported and the
+ * session goes on. Script: the first failed command ends the script with
+ * exit status 1. Only a lost link ends an interactive session. */
 #include <errno.h>
-#include <math.h>
-#include <stdint.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
-#include "link/link.h"
+#include "plot.h"
 #include "proto/proto_codec.h"
+#include "rc.h"
 
-#define DEG (M_PI / 180.0)
+#define MAX_WORDS 16
+#define MAX_LINE 4096
 
-static int g_errors;
+typedef struct {
+    const char *name;
+    int min_args, max_args;
+    rc_cmd_fn fn;
+    const char *usage;
+} command_t;
 
-/* Print a reply: ok / NAK code and reason. */
-static void report(const char *what, const link_frame_t *f)
+static int cmd_help(int argc, char **argv);
+
+static const command_t g_cmds[] = {
+    { "mode", 1, 1, rc_cmd_mode, "mode ic|operate|hold" },
+    { "tunnel", 1, 1, rc_cmd_input, "tunnel M_S            tunnel speed, m/s" },
+    { "shaft", 1, 1, rc_cmd_input, "shaft DEG             shaft tilt, deg, > 0 aft (also: tilt)" },
+    { "tilt", 1, 1, rc_cmd_input, NULL },
+    { "collective", 1, 1, rc_cmd_input, "collective DEG" },
+    { "cyclic_c", 1, 1, rc_cmd_input, "cyclic_c DEG          lateral cyclic" },
+    { "cyclic_s", 1, 1, rc_cmd_input, "cyclic_s DEG          longitudinal cyclic" },
+    { "harmonic", 4, 4, rc_cmd_harmonic, "harmonic SLOT ORDER AMP_DEG PHASE_DEG" },
+    { "param", 1, 2, rc_cmd_param, "param NAME [VALUE]    a parameter of the firmware's table" },
+    { "channels", 1, 1, rc_cmd_channels, "channels NAME[,NAME...]" },
+    { "decimation", 1, 1, rc_cmd_decimation, "decimation N          every N-th step" },
+    { "log", 2, 2, rc_cmd_log, "log FILE FRAMES       CSV, header NAME_UNIT" },
+    { "skip", 1, 1, rc_cmd_skip, "skip FRAMES" },
+    { "watch", 1, 1, rc_cmd_watch, "watch FRAMES          live status line" },
+    { "snapshot", 3, 3, rc_cmd_snapshot, "snapshot BLADE AZ_STEP FILE" },
+    { "stats", 0, 0, rc_cmd_stats, "stats" },
+    { "trim", 0, 2, rc_cmd_trim, "trim thrust=N [moments|flap|fx=F] | trim off | trim [status]" },
+    { "save", 1, 1, rc_cmd_save, "save FILE             parameters and inputs (docs/CONFIG.md)" },
+    { "load", 1, 1, rc_cmd_load, "load FILE" },
+    { "help", 0, 0, cmd_help, "help" },
+    { "quit", 0, 0, NULL, "quit" },
+};
+#define N_CMDS (sizeof g_cmds / sizeof g_cmds[0])
+
+static int cmd_help(int argc, char **argv)
 {
-    if (f->type == PROTO_T_NAK) {
-        printf("%s: NAK %u %.*s\n", what, f->p[PW_NAK_CODE],
-               (int)(f->len > PW_NAK_TEXT ? f->len - PW_NAK_TEXT : 0),
-               (const char *)&f->p[PW_NAK_TEXT]);
-        g_errors++;
-    } else {
-        printf("%s: ok\n", what);
-    }
+    (void)argc;
+    (void)argv;
+    printf("commands (docs/ROTORCTL.md):\n");
+    for (size_t i = 0; i < N_CMDS; i++)
+        if (g_cmds[i].usage)
+            printf("  %s\n", g_cmds[i].usage);
+    return 0;
 }
 
-/* --- parameter table ---------------------------------------------------- */
-#define MAXPAR 256
-static char g_par[MAXPAR][32];
-static unsigned g_n_par;
-
-static void read_params(void)
+/* One line: 0 done, -1 failed, 1 quit. */
+static int run_line(char *line)
 {
-    unsigned first = 0, total = 1;
-    while (first < total) {
-        const uint8_t a = (uint8_t)first;
-        const link_frame_t *f = link_request(PROTO_T_PARAM_INFO, &a, 1);
-        if (f->type != PROTO_T_PARAM_INFO_R || f->p[PW_PAGE_COUNT] == 0)
-            link_die("PARAM_INFO failed");
-        total = f->p[PW_PAGE_TOTAL];
-        size_t at = 5;
-        for (unsigned i = 0; i < f->p[PW_PAGE_COUNT]; i++) {
-            const char *name = (const char *)&f->p[at + PW_PRM_NAME];
-            const char *unit = name + strlen(name) + 1;
-            snprintf(g_par[f->p[at]], sizeof g_par[0], "%s", name);
-            at = (size_t)(unit + strlen(unit) + 1 - (const char *)f->p);
+    for (const char *s = line; *s; s++)
+        if ((unsigned char)*s < 0x20 && *s != '\t') {
+            printf("rotorctl: a line with a control character (0x%02x) is refused whole\n",
+                   (unsigned char)*s);
+            return -1;
         }
-        first += f->p[PW_PAGE_COUNT];
+    char *w[MAX_WORDS + 1];
+    int n = 0;
+    for (char *t = strtok(line, " \t"); t && t[0] != '#'; t = strtok(NULL, " \t")) {
+        if (n == MAX_WORDS) {
+            printf("rotorctl: more than %d words on a line\n", MAX_WORDS);
+            return -1;
+        }
+        w[n++] = t;
     }
-    g_n_par = total;
-}
-
-static int param_id(const char *name)
-{
-    for (unsigned i = 0; i < g_n_par && i < MAXPAR; i++)
-        if (!strcmp(g_par[i], name))
-            return (int)i;
+    if (n == 0)
+        return 0;
+    w[n] = NULL;
+    for (size_t i = 0; i < N_CMDS; i++) {
+        const command_t *c = &g_cmds[i];
+        if (strcmp(c->name, w[0]) != 0)
+            continue;
+        if (n - 1 < c->min_args || n - 1 > c->max_args) {
+            printf("%s: usage: %s (nothing sent)\n", w[0], c->usage ? c->usage : "see help");
+            return -1;
+        }
+        return c->fn ? c->fn(n, w) : 1;
+    }
+    printf("unknown command: %s (help lists them)\n", w[0]);
     return -1;
 }
 
-/* --- script ------------------------------------------------------------ */
-static uint8_t g_sel[PROTO_MAX_CHANNELS];
-static unsigned g_nsel;
-static unsigned g_dec_n = 1;
-
-static void telem_config(void)
+/* Ctrl-C: stops a log, skip or watch (rc_telem.c); anywhere else it ends
+ * the session as `quit` does. No SA_RESTART: a wait at the prompt returns;
+ * the link's waits are poll()s that go on after an interruption. */
+static void on_sigint(int sig)
 {
-    uint8_t tc[4 + PROTO_MAX_CHANNELS] = { PROTO_FMT_F32, (uint8_t)(g_dec_n & 0xff),
-                                           (uint8_t)(g_dec_n >> 8), (uint8_t)g_nsel };
-    memcpy(&tc[4], g_sel, g_nsel);
-    report("telemetry", link_request(PROTO_T_TELEM_CONFIG, tc, 4 + g_nsel));
-    link_drop_pending(); /* frames of the old selection */
+    (void)sig;
+    rc_interrupted = 1;
 }
 
-static void set_operator(uint8_t id, double v, const char *what)
+static int usage(void)
 {
-    uint8_t p[PW_PARAM_SET_LEN] = { id };
-    proto_put_f32(&p[PW_PARAM_SET_VALUE], (float)v);
-    report(what, link_request(PROTO_T_SET_OPERATOR, p, 5));
-}
-
-static void cmd_log(const char *file, long frames, int keep)
-{
-    FILE *o = NULL;
-    if (keep) {
-        o = fopen(file, "w");
-        if (!o)
-            link_die("cannot write %s", file);
-        for (unsigned i = 0; i < g_nsel; i++)
-            fprintf(o, i ? ",%s" : "%s", link_channel_name(g_sel[i]));
-        fputc('\n', o);
-    }
-    for (long n = 0; n < frames; n++) {
-        const link_frame_t *t = link_next_telemetry(0);
-        if (t->p[PW_TEL_FORMAT] != PROTO_FMT_F32 || t->p[PW_TEL_N] != g_nsel)
-            continue; /* a frame of an older selection */
-        if (o)
-            for (unsigned i = 0; i < g_nsel; i++)
-                fprintf(o, i ? ",%.9g" : "%.9g",
-                        (double)proto_get_f32(&t->p[PW_TEL_VALUES + 4 * i]));
-        if (o)
-            fputc('\n', o);
-    }
-    if (o) {
-        fclose(o);
-        printf("log %s: %ld frames\n", file, frames);
-    }
-}
-
-/* snapshot BLADE AZ FILE: the distribution along a blade at an azimuth
- * step, one CSV row per control point (docs/PROTOCOL.md, snapshots). */
-static void cmd_snapshot(unsigned blade, unsigned az, const char *file)
-{
-    uint8_t p[PW_SNAPSHOT_LEN] = { (uint8_t)blade };
-    proto_put_u16(&p[PW_SNAPSHOT_AZ], (uint16_t)az);
-    const link_frame_t *r = link_request(PROTO_T_SNAPSHOT, p, 3);
-    report("snapshot", r);
-    if (r->type == PROTO_T_NAK)
-        return;
-    const link_frame_t *f = link_next_snapshot();
-    const unsigned n_el = f->p[PW_SNAP_N_ELEM], rows = f->p[PW_SNAP_ROWS];
-    if (f->len < 9 + 4u * n_el * rows || rows != 10) {
-        printf("snapshot: malformed SNAPSHOT_DATA (%zu bytes)\n", f->len);
-        g_errors++;
-        return;
-    }
-    FILE *o = fopen(file, "w");
-    if (!o)
-        link_die("cannot write %s", file);
-    static const char *const names[10] = { "r_e", "v_i", "ma_x", "ma_z", "f_z",
-                                           "f_y", "m_p", "w",    "v",    "phi" };
-    for (unsigned k = 0; k < rows; k++)
-        fprintf(o, k ? ",%s" : "%s", names[k]);
-    fputc('\n', o);
-    for (unsigned e = 0; e < n_el; e++) {
-        for (unsigned k = 0; k < rows; k++)
-            fprintf(o, k ? ",%.9g" : "%.9g",
-                    (double)proto_get_f32(&f->p[PW_SNAP_VALUES + 4 * (k * n_el + e)]));
-        fputc('\n', o);
-    }
-    fclose(o);
-    printf("snapshot %s: blade %u at azimuth step %u (step %u), %u control points\n", file,
-           (unsigned)f->p[PW_SNAP_BLADE], (unsigned)proto_get_u16(&f->p[PW_SNAP_AZ]),
-           (unsigned)proto_get_u32(&f->p[PW_SNAP_STEP]), n_el);
-}
-
-/* watch N: N status lines, one per telemetry frame (set the decimation to
- * choose the rate), the selected channels as name=value; on a terminal
- * each line overwrites the last (a live status line). */
-static void cmd_watch(long frames)
-{
-    const int tty = isatty(1);
-    for (long k = 0; k < frames; k++) {
-        const link_frame_t *t = link_next_telemetry(0);
-        if (t->p[PW_TEL_FORMAT] != PROTO_FMT_F32 || t->p[PW_TEL_N] != g_nsel)
-            continue;
-        printf(tty ? "\r" : "");
-        for (unsigned i = 0; i < g_nsel; i++)
-            printf("%s%s=%.5g", i ? " " : "", link_channel_name(g_sel[i]),
-                   (double)proto_get_f32(&t->p[PW_TEL_VALUES + 4 * i]));
-        printf(tty ? "\033[K" : "\n");
-        fflush(stdout);
-    }
-    if (tty)
-        printf("\n");
-}
-
-/* A whole-token finite number after "KEY=", or refuse: 1 and *v, 0 (not
- * that key), -1 (that key, no valid number). */
-static int key_number(const char *w, const char *key, double *v)
-{
-    const size_t k = strlen(key);
-    if (strncmp(w, key, k) != 0 || w[k] != '=')
-        return 0;
-    char *end;
-    errno = 0;
-    const double x = strtod(w + k + 1, &end);
-    if (end == w + k + 1 || *end != '\0' || errno != 0 || !isfinite(x))
-        return -1;
-    *v = x;
-    return 1;
-}
-
-/* trim thrust=N [moments|flap|fx=F] | trim off | trim status */
-static void cmd_trim(char **w, int n)
-{
-    uint8_t p[PW_TRIM_LEN] = { PW_TRIM_STOP };
-    double thrust = 0.0, fx = 0.0;
-    if (n == 2 && !strcmp(w[1], "status")) {
-        const link_frame_t *f = link_request(PROTO_T_TRIM_STATUS, NULL, 0);
-        static const char *const state[] = { "off", "running", "converged", "failed" };
-        static const char *const mode[] = { "moments", "flap", "propulsive" };
-        const unsigned s = f->p[PW_TRS_STATE], m = f->p[PW_TRS_MODE], k = f->p[PW_TRS_N];
-        printf("trim: %s, %s trim, iteration %u, %u revolutions%s\n", s < 4 ? state[s] : "?",
-               m < 3 ? mode[m] : "?", (unsigned)proto_get_u16(&f->p[PW_TRS_ITERATION]),
-               (unsigned)proto_get_u32(&f->p[PW_TRS_REVS]), f->p[PW_TRS_PAUSED] ? " (paused)" : "");
-        printf("trim: residual");
-        for (unsigned i = 0; i < k && i < 4; i++)
-            printf(" %.4g (tol %.3g)", (double)proto_get_f32(&f->p[PW_TRS_RESIDUAL + 4 * i]),
-                   (double)proto_get_f32(&f->p[PW_TRS_TOL + 4 * i]));
-        printf("\ntrim: controls theta_0 %.4f theta_1c %.4f theta_1s %.4f alpha_s %.4f deg\n",
-               proto_get_f32(&f->p[PW_TRS_CONTROLS]) / DEG,
-               proto_get_f32(&f->p[PW_TRS_CONTROLS + 4]) / DEG,
-               proto_get_f32(&f->p[PW_TRS_CONTROLS + 8]) / DEG,
-               proto_get_f32(&f->p[PW_TRS_CONTROLS + 12]) / DEG);
-        printf("trim: %s\n", (const char *)&f->p[PW_TRS_MESSAGE]);
-        return;
-    }
-    if (n == 2 && !strcmp(w[1], "off")) {
-        report("trim", link_request(PROTO_T_TRIM, p, sizeof p));
-        return;
-    }
-    int ok = n >= 2 && n <= 3 && key_number(w[1], "thrust", &thrust) == 1;
-    p[PW_TRIM_WHAT] = PW_TRIM_MOMENT;
-    if (ok && n == 3) {
-        if (!strcmp(w[2], "flap"))
-            p[PW_TRIM_WHAT] = PW_TRIM_FLAP;
-        else if (key_number(w[2], "fx", &fx) == 1)
-            p[PW_TRIM_WHAT] = PW_TRIM_PROPULSIVE;
-        else
-            ok = !strcmp(w[2], "moments");
-    }
-    if (!ok) {
-        printf("trim: usage: trim thrust=N [moments|flap|fx=F] | trim off | trim status "
-               "(nothing sent)\n");
-        g_errors++;
-        return;
-    }
-    proto_put_f32(&p[PW_TRIM_THRUST], (float)thrust);
-    proto_put_f32(&p[PW_TRIM_FX], (float)fx);
-    report("trim", link_request(PROTO_T_TRIM, p, sizeof p));
-}
-
-static void run_line(char *line)
-{
-    char *w[8];
-    int n = 0;
-    for (char *t = strtok(line, " \t\r\n"); t && n < 8; t = strtok(NULL, " \t\r\n"))
-        w[n++] = t;
-    if (n == 0 || w[0][0] == '#')
-        return;
-    const char *c = w[0];
-    const double x = n > 1 ? atof(w[1]) : 0;
-    if (!strcmp(c, "mode") && n == 2) {
-        uint8_t m = !strcmp(w[1], "ic")        ? 0
-                    : !strcmp(w[1], "operate") ? 1
-                    : !strcmp(w[1], "hold")    ? 2
-                                               : 9;
-        report("mode", link_request(PROTO_T_SET_MODE, &m, 1));
-    } else if (!strcmp(c, "tunnel") && n == 2) {
-        set_operator(0, x, "tunnel");
-    } else if (!strcmp(c, "tilt") && n == 2) {
-        set_operator(1, x * DEG, "tilt");
-    } else if (!strcmp(c, "collective") && n == 2) {
-        set_operator(2, x * DEG, "collective");
-    } else if (!strcmp(c, "cyclic_c") && n == 2) {
-        set_operator(3, x * DEG, "cyclic_c");
-    } else if (!strcmp(c, "cyclic_s") && n == 2) {
-        set_operator(4, x * DEG, "cyclic_s");
-    } else if (!strcmp(c, "harmonic") && n == 5) {
-        uint8_t p[PW_SET_HARMONIC_LEN] = { (uint8_t)atoi(w[1]), (uint8_t)atoi(w[2]) };
-        proto_put_f32(&p[PW_HARM_AMPLITUDE], (float)(atof(w[3]) * DEG));
-        proto_put_f32(&p[PW_HARM_PHASE], (float)(atof(w[4]) * DEG));
-        report("harmonic", link_request(PROTO_T_SET_HARMONIC, p, 10));
-    } else if (!strcmp(c, "param") && n == 3) {
-        const int id = param_id(w[1]);
-        if (id < 0) {
-            printf("param: no parameter %s\n", w[1]);
-            g_errors++;
-            return;
-        }
-        uint8_t p[PW_PARAM_SET_LEN] = { (uint8_t)id };
-        proto_put_f32(&p[PW_PARAM_SET_VALUE], (float)atof(w[2]));
-        report("param", link_request(PROTO_T_PARAM_SET, p, 5));
-    } else if (!strcmp(c, "channels") && n == 2) {
-        g_nsel = 0;
-        for (char *t = strtok(w[1], ","); t; t = strtok(NULL, ",")) {
-            const int id = link_channel(t);
-            if (id < 0 || g_nsel >= PROTO_MAX_CHANNELS) {
-                printf("channels: no channel %s (or more than 32)\n", t);
-                g_errors++;
-                return;
-            }
-            g_sel[g_nsel++] = (uint8_t)id;
-        }
-        telem_config();
-    } else if (!strcmp(c, "decimation") && n == 2) {
-        g_dec_n = (unsigned)atoi(w[1]);
-        if (g_nsel)
-            telem_config();
-    } else if (!strcmp(c, "log") && n == 3) {
-        cmd_log(w[1], atol(w[2]), 1);
-    } else if (!strcmp(c, "skip") && n == 2) {
-        cmd_log(NULL, atol(w[1]), 0);
-    } else if (!strcmp(c, "snapshot") && n == 4) {
-        cmd_snapshot((unsigned)atoi(w[1]), (unsigned)atoi(w[2]), w[3]);
-    } else if (!strcmp(c, "watch") && n == 2) {
-        if (g_nsel == 0) {
-            printf("watch: select channels first\n");
-            g_errors++;
-            return;
-        }
-        cmd_watch(atol(w[1]));
-    } else if (!strcmp(c, "trim")) {
-        cmd_trim(w, n);
-    } else if (!strcmp(c, "help") && n == 1) {
-        printf("commands: mode ic|operate|hold | tunnel M_S | tilt DEG | collective DEG |\n"
-               "  cyclic_c DEG | cyclic_s DEG | harmonic SLOT ORDER AMP_DEG PHASE_DEG |\n"
-               "  param NAME VALUE | channels A,B,... | decimation N | log FILE FRAMES |\n"
-               "  skip FRAMES | watch FRAMES | snapshot BLADE AZ_STEP FILE | stats |\n"
-               "  trim thrust=N [moments|flap|fx=F] | trim off | trim status | quit\n");
-    } else if (!strcmp(c, "stats") && n == 1) {
-        const link_frame_t *f = link_request(PROTO_T_STATS, NULL, 0);
-        printf("stats:");
-        for (unsigned i = 0; i < f->p[PW_STATS_COUNT] && PW_STATS_VALUES + 4 * i + 4 <= f->len; i++)
-            printf(" %u", (unsigned)proto_get_u32(&f->p[PW_STATS_VALUES + 4 * i]));
-        printf("\n");
-    } else {
-        printf("unknown command: %s\n", c);
-        g_errors++;
-    }
-}
-
-/* --- plot ---------------------------------------------------------------- */
-static int plot(int argc, char **argv)
-{
-    if (argc < 5) {
-        fprintf(stderr, "usage: rotorctl plot LOG.csv OUT.png XCOL YCOL [YCOL...]\n");
-        return 2;
-    }
-    FILE *g = popen("gnuplot", "w");
-    if (!g)
-        link_die("cannot run gnuplot");
-    fprintf(g, "set terminal pngcairo size 900,540\nset output '%s'\n", argv[2]);
-    fprintf(g, "set datafile separator ','\nset grid\nset key autotitle columnhead\n");
-    fprintf(g, "set xlabel '%s'\nset title '%s'\nplot ", argv[3], argv[1]);
-    for (int i = 4; i < argc; i++)
-        fprintf(g, "%s'%s' using (column('%s')):(column('%s')) with lines title '%s'",
-                i > 4 ? ", " : "", argv[1], argv[3], argv[i], argv[i]);
-    fprintf(g, "\n");
-    return pclose(g) == 0 ? 0 : 1;
+    fprintf(stderr, "usage: rotorctl [-i] --spawn SIM [ARGS...] -- SCRIPT\n"
+                    "       rotorctl [-i] --tcp HOST:PORT SCRIPT\n"
+                    "       rotorctl plot [--dry-run] LOG.csv OUT.png XCOL YCOL [YCOL...]\n"
+                    "SCRIPT: a file, or - for stdin (interactive on a terminal or with -i)\n");
+    return 2;
 }
 
 int main(int argc, char **argv)
 {
     if (argc >= 2 && !strcmp(argv[1], "plot"))
-        return plot(argc - 1, argv + 1);
+        return plot_main(argc - 1, argv + 1);
     link_set_name("rotorctl");
-    int i = 1;
+    int i = 1, force_interactive = 0;
+    if (i < argc && !strcmp(argv[i], "-i")) {
+        force_interactive = 1;
+        i++;
+    }
+    /* a spawned simulator inherits SIGINT ignored: a Ctrl-C at the terminal
+     * is rotorctl's (it stops the simulator when it leaves) */
+    signal(SIGINT, SIG_IGN);
     if (i < argc && !strcmp(argv[i], "--spawn")) {
         int j = i + 1;
         while (j < argc && strcmp(argv[j], "--"))
             j++;
         if (j >= argc || j == i + 1)
-            link_die("--spawn SIM [ARGS...] --");
+            return usage();
         argv[j] = NULL;
+        if (j + 1 >= argc)
+            return usage();
         link_spawn((const char *const *)&argv[i + 1], 0);
         i = j + 1;
     } else if (i + 1 < argc && !strcmp(argv[i], "--tcp")) {
+        if (i + 2 >= argc)
+            return usage();
         link_tcp(argv[i + 1]);
         i += 2;
     } else {
-        fprintf(stderr, "usage: rotorctl [--spawn SIM [ARGS...] -- | --tcp HOST:PORT] SCRIPT\n"
-                        "       rotorctl plot LOG.csv OUT.png XCOL YCOL [YCOL...]\n");
-        return 2;
+        return usage();
     }
-    if (i >= argc)
-        link_die("no script");
-    FILE *s = !strcmp(argv[i], "-") ? stdin : fopen(argv[i], "r");
+    const char *script = argv[i];
+    FILE *s = !strcmp(script, "-") ? stdin : fopen(script, "r");
     if (!s)
-        link_die("cannot read %s", argv[i]);
+        link_die("cannot read %s: %s", script, strerror(errno));
+    const int interactive = force_interactive || (s == stdin && isatty(0));
     const link_frame_t *f = link_open();
-    printf("hello: protocol %u, %u channels, %u parameters, %u steps/rev, %u Hz, board %s\n",
+    const char *board = (const char *)&f->p[PW_HELLO_STRINGS];
+    snprintf(rc_board, sizeof rc_board, "%.*s", (int)sizeof rc_board - 1, board);
+    snprintf(rc_timebase_unit, sizeof rc_timebase_unit, "%.*s", (int)sizeof rc_timebase_unit - 1,
+             board + strlen(board) + 1);
+    printf("hello: protocol %u, %u channels, %u parameters, %u steps/rev, %u Hz, board %s, "
+           "timebase unit %s\n",
            f->p[PW_HELLO_VERSION], f->p[PW_HELLO_N_CHANNELS], f->p[PW_HELLO_N_PARAMS],
            (unsigned)proto_get_u16(&f->p[PW_HELLO_STEPS_PER_REV]),
-           (unsigned)proto_get_u32(&f->p[PW_HELLO_RATE_HZ]), (const char *)&f->p[PW_HELLO_STRINGS]);
+           (unsigned)proto_get_u32(&f->p[PW_HELLO_RATE_HZ]), rc_board, rc_timebase_unit);
     link_read_catalog();
-    read_params();
-    char line[1024];
-    const int interactive = s == stdin && isatty(0);
+    rc_params_read();
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_sigint;
+    sigaction(SIGINT, &sa, NULL);
+
+    static char line[MAX_LINE + 2];
+    unsigned lineno = 0, failed = 0;
     for (;;) {
         if (interactive) {
             printf("rotorctl> ");
             fflush(stdout);
         }
-        if (!fgets(line, sizeof line, s))
+        rc_interrupted = 0;
+        if (!fgets(line, sizeof line, s)) {
+            if (rc_interrupted)
+                printf("\nrotorctl: interrupted: leaving\n");
             break;
-        if (!strncmp(line, "quit", 4))
+        }
+        lineno++;
+        size_t len = strlen(line);
+        int rc;
+        if (len > MAX_LINE && line[len - 1] != '\n') {
+            int c;
+            while ((c = fgetc(s)) != EOF && c != '\n') {
+            }
+            printf("rotorctl: line longer than %d characters refused\n", MAX_LINE);
+            rc = -1;
+        } else {
+            while (len > 0 && (line[len - 1] == '\n' || line[len - 1] == '\r'))
+                line[--len] = '\0';
+            if (len != strlen(line)) {
+                printf("rotorctl: a line with a NUL character is refused whole\n");
+                rc = -1;
+            } else {
+                rc = run_line(line);
+            }
+        }
+        fflush(stdout);
+        if (rc == 1)
             break;
-        run_line(line);
+        if (rc_interrupted) {
+            printf("rotorctl: interrupted: leaving\n");
+            failed++;
+            break;
+        }
+        if (rc < 0) {
+            failed++;
+            if (!interactive) {
+                fprintf(stderr, "rotorctl: %s:%u: command failed; script stopped\n", script,
+                        lineno);
+                break;
+            }
+        }
     }
     if (s != stdin)
         fclose(s);
     link_close();
-    return g_errors ? 1 : 0;
+    return failed ? 1 : 0;
 }
