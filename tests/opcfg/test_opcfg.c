@@ -205,8 +205,8 @@ static void test_bad_files(void **state)
     expect_bad(HEAD "a b c d e f g h i\n", 2, "more than 8 words");
     /* the bytes */
     expect_bad(HEAD "collective 9\001\n", 2, "control character 0x01");
-    char nul[] = HEAD "tunnel 1\nrho\0 1.2\n";
     {
+        const char nul[] = HEAD "tunnel 1\nrho\0 1.2\n";
         opcfg_t c;
         char err[OPCFG_ERR_LEN];
         assert_int_equal(opcfg_parse(nul, sizeof nul - 1, "t.cfg", &g_t, &c, err, sizeof err), -1);

@@ -41,7 +41,7 @@ static double now_s(void)
 int rc_cmd_channels(int argc, char **argv)
 {
     (void)argc;
-    uint8_t sel[PROTO_MAX_CHANNELS];
+    uint8_t sel[PROTO_MAX_CHANNELS] = { 0 };
     unsigned n = 0;
     char list[1024];
     snprintf(list, sizeof list, "%s", argv[1]);
