@@ -81,10 +81,13 @@ static void int_write(unsigned char *at, unsigned size, int32_t v)
     }
 }
 
+/* By name: host_sim configures a copy of a scenario with the operator's
+ * inputs in place of the initial ones (control_configure), still that
+ * scenario for its events and its name. */
 static unsigned scenario_index(const scenario_t *sc)
 {
-    for (unsigned i = 0; i < scenario_count; i++)
-        if (&scenario_list[i] == sc)
+    for (unsigned i = 0; sc != NULL && i < scenario_count; i++)
+        if (&scenario_list[i] == sc || strcmp(scenario_list[i].name, sc->name) == 0)
             return i;
     return 0;
 }

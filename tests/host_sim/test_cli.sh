@@ -13,4 +13,12 @@ for bad in 100 59 241 0; do
   echo "$err" | grep -q "60, 120 or 240" || { echo "FAIL: --steps-per-rev $bad: no allowed values in: $err"; exit 1; }
 done
 "$B/host_sim" --steps-per-rev 120 --steps 10 --quiet > /dev/null 2>&1 || { echo "FAIL: --steps-per-rev 120 refused"; exit 1; }
+# the scenario parameter names the scenario host_sim runs, also with
+# operator inputs given (host_sim configures a copy of it; rotorctl's save
+# wrote "scenario a" for scenario b before)
+for sc in a:0 b:1 c:2 d:3; do
+  got=$(printf 'get scenario\nexit\n' | "$B/host_sim" --scenario "${sc%%:*}" --collective 7 --quiet 2>/dev/null \
+        | sed -n 's/^param scenario=\([0-9]*\).*/\1/p')
+  [ "$got" = "${sc##*:}" ] || { echo "FAIL: --scenario ${sc%%:*}: parameter scenario = '$got'"; exit 1; }
+done
 echo "test_cli: ok"
