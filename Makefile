@@ -69,7 +69,7 @@ ARM_LDLIBS := -lgcc
 SAN         := -fsanitize=address,undefined -fno-sanitize-recover=all
 HOST_CFLAGS := -std=c11 -O1 -g $(WARN) -Wdouble-promotion $(INCS) $(SAN) -D_GNU_SOURCE -Ibsp/host
 REF_CFLAGS  := -std=c11 -O1 -g $(WARN) $(INCS) $(SAN) -D_GNU_SOURCE -DRTROTOR_REFERENCE -Ibsp/host
-SIM_CFLAGS  := -std=c11 -O2 -g $(WARN) -Wdouble-promotion $(INCS) -D_GNU_SOURCE -Ibsp/host
+SIM_CFLAGS  := -std=c11 -O2 -g $(WARN) -Wdouble-promotion $(INCS) -D_GNU_SOURCE -Ibsp/host -Itools
 TOOL_CFLAGS := -std=c11 -O2 -g $(WARN) -D_GNU_SOURCE
 CMOCKA_LIBS := -lcmocka
 

@@ -1,6 +1,6 @@
 # host_sim: the firmware sources against bsp/host, optimised, no sanitizers.
 HOST_SIM := $(VBUILD)/host_sim
-HOST_SIM_SRCS := host_sim/main.c
+HOST_SIM_SRCS := host_sim/main.c host_sim/config.c tools/opcfg/opcfg.c
 $(HOST_SIM): $(patsubst %.c,$(SIM_DIR)/%.o,$(FW_SRCS) $(HOST_BSP_SRCS) $(HOST_SIM_SRCS))
 	@echo "  LD [sim] $@"
 	$(Q)$(HOST_CC) $^ -lm -o $@

@@ -5,7 +5,7 @@
  *            [--scenario a|b|c|d] [--steps-per-rev 60|120|240] [--csv FILE]
  *            [--reference] [--tcp PORT] [--tsc] [--quiet]
  *            [--mu M | --v-tunnel V] [--shaft DEG] [--collective DEG]
- *            [--cyclic-c DEG] [--cyclic-s DEG]
+ *            [--cyclic-c DEG] [--cyclic-s DEG] [--config FILE]
  *            [--trim thrust=N[,moments|,flap|,fx=F][,settle=R][,ramp=R][,avg=R][,avg-fine=R][,iter=N]
  *                   [,tol-thrust=FRAC][,tol-moment=NM][,tol-flap=DEG][,tol-fx=N]]
  *
@@ -40,6 +40,12 @@
  *             IC runs from them); --mu sets the tunnel speed V = mu Omega R
  *             at the rotor's tip speed (as scenario.c does). Any of them, or
  *             --trim, drops the scenario's timed input changes.
+ * --config    an operating point in the rtrotor-config 1 format
+ *             (docs/CONFIG.md; rotorctl's `save` writes one): scenario,
+ *             rpm, steps/rev, any IC-time parameter, operator inputs and
+ *             harmonics. The whole file is checked first: an error names
+ *             its line and reason and nothing runs (exit status 2).
+ *             Options given on the command line win over the file's.
  * --trim      trim (firmware/trim, docs/TRIM.md) from the IC point: thrust
  *             Fz = N and zero hub moments (moments, the default), zero 1/rev
  *             tip-path-plane tilt (flap), or propulsive trim to the force
@@ -73,6 +79,7 @@
 #include "app/report.h"
 #include "bsp.h"
 #include "bsp_host.h"
+#include "config.h"
 #include "control/control.h"
 #include "rotor/rotor.h"
 #include "trim/trim.h"
@@ -172,7 +179,7 @@ static void usage_to(FILE *out, int status)
             "                [--scenario a|b|c|d] [--steps-per-rev 60|120|240] [--csv FILE]\n"
             "                [--reference] [--tcp PORT] [--tsc] [--quiet]\n"
             "                [--mu M | --v-tunnel V] [--shaft DEG] [--collective DEG]\n"
-            "                [--cyclic-c DEG] [--cyclic-s DEG]\n"
+            "                [--cyclic-c DEG] [--cyclic-s DEG] [--config FILE]\n"
             "                [--trim thrust=N[,moments|,flap|,fx=F][,settle=R][,ramp=R][,avg=R]\n"
             "                       "
             "[,avg-fine=R][,iter=N][,tol-thrust=FRAC][,tol-moment=NM][,tol-flap=DEG]\n"
@@ -386,7 +393,8 @@ int main(int argc, char **argv)
     const char *csv = NULL, *scenario = CONTROL_DEFAULT_SCENARIO;
     /* operator inputs from the command line: NAN = the scenario's */
     double mu = NAN, v_tunnel = NAN, shaft = NAN, collective = NAN, cyc_c = NAN, cyc_s = NAN;
-    const char *trim_spec = NULL;
+    const char *trim_spec = NULL, *config = NULL;
+    int spr_given = 0, scenario_given = 0;
     for (int i = 1; i < argc && argv[i] != NULL; i++) {
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
         if (!strcmp(a, "--batch")) {
@@ -410,11 +418,16 @@ int main(int argc, char **argv)
                 fprintf(stderr, "host_sim: --steps-per-rev takes 60, 120 or 240\n");
                 exit(2);
             }
+            spr_given = 1;
             i++;
         } else if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
             usage_to(stdout, 0);
         } else if (!strcmp(a, "--scenario") && v) {
             scenario = v;
+            scenario_given = 1;
+            i++;
+        } else if (!strcmp(a, "--config") && v) {
+            config = v;
             i++;
         } else if (!strcmp(a, "--csv") && v) {
             csv = v;
@@ -470,6 +483,22 @@ int main(int argc, char **argv)
         parse_trim(trim_spec, &trim_req);
     rotor_config_t cfg;
     rotor_config_default(&cfg);
+    /* --config: the file, where the command line gives nothing */
+    host_config_t file;
+    if (config) {
+        if (host_config_read(config, &file) != 0)
+            return 2;
+        if (file.scenario[0] && !scenario_given)
+            scenario = file.scenario;
+        if (file.steps_per_rev && !spr_given)
+            spr = file.steps_per_rev;
+        if (file.rpm > 0.0)
+            cfg.omega = (real_t)(file.rpm * 0.10471975511965977); /* rpm -> rad/s */
+        double *cli[OPCFG_IN_COUNT] = { &v_tunnel, &shaft, &collective, &cyc_c, &cyc_s };
+        for (unsigned k = 0; k < OPCFG_IN_COUNT; k++)
+            if (!isnan(file.input[k]) && isnan(*cli[k]) && (k != OPCFG_IN_TUNNEL || isnan(mu)))
+                *cli[k] = file.input[k];
+    }
     cfg.steps_per_rev = (unsigned)spr;
     const scenario_t *sc = scenario_find(scenario);
     if (sc == NULL) {
@@ -503,6 +532,8 @@ int main(int argc, char **argv)
                 sc->name);
         sc_cmd.n_events = 0;
     }
+    if (config)
+        host_config_harmonics(&sc_cmd.initial);
     if (pitch_validate(&sc_cmd.initial) != 0) {
         fprintf(stderr, "host_sim: the operator inputs are outside the PITCH bounds\n");
         return 2;
@@ -555,10 +586,19 @@ int main(int argc, char **argv)
         return 1;
     if (mode == BSP_HOST_REALTIME)
         (void)bsp_host_realtime_setup();
-    int rc = app_init(1);
+    int rc = app_init(config == NULL);
     if (rc != 0) {
         fprintf(stderr, "host_sim: executive did not start: %s\n", control_error_text(rc));
-        return 1;
+        return config ? 2 : 1;
+    }
+    if (config) {
+        if (host_config_apply_params() != 0)
+            return 2;
+        rc = control_set_mode(EXEC_MODE_OPERATE);
+        if (rc != CONTROL_OK) {
+            fprintf(stderr, "host_sim: --config: %s\n", control_error_text(rc));
+            return 2;
+        }
     }
     report_set(!quiet);
     if (trim_spec) {

@@ -85,7 +85,7 @@ static void cmd_status(char **arg, unsigned n)
     text_line(fmt_cstr(&f));
     const pitch_operator_t *op = &st.inputs.target;
     fmt_init(&f, buf, sizeof buf);
-    fmt_str(&f, "status inputs v_tunnel_ms=");
+    fmt_str(&f, "status inputs v_tunnel_m_s=");
     fmt_real(&f, op->v_tunnel, 3);
     fmt_str(&f, " alpha_s_deg=");
     fmt_real(&f, op->alpha_s * RT_PER_DEG, 3);

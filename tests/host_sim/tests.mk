@@ -3,7 +3,7 @@
 # (test_realtime_stop.sh), configuration changes over the binary protocol
 # (test_proto_config, against host_sim and soft_blade_sim).
 TEST_SCRIPTS += tests/host_sim/test_cli.sh tests/host_sim/test_tcp_server.sh \
-                tests/host_sim/test_realtime_stop.sh
+                tests/host_sim/test_realtime_stop.sh tests/host_sim/test_config.sh
 
 # The application on the host shim with a blade that has no equilibrium
 # below 700 rpm: an IC that fails for a legal rotor speed.

@@ -203,7 +203,7 @@ static void test_control_characters_and_status_fields(void **state)
     assert_non_null(strstr(run("get\tzeta"), "param zeta="));
     const char *s = run("status");
     assert_non_null(strstr(s, "status scenario=b rpm=1050 steps_per_rev=60"));
-    assert_non_null(strstr(s, "status inputs v_tunnel_ms=65.97"));
+    assert_non_null(strstr(s, "status inputs v_tunnel_m_s=65.97"));
     assert_non_null(strstr(s, " alpha_s_deg=-4.000 theta_0_deg=8.000 theta_1c_deg=1.500"));
     assert_non_null(strstr(s, "trim state=off"));
 }
