@@ -11,9 +11,11 @@
 #include "app/textio.h"
 #include "bsp.h"
 #include "control/control.h"
+#include "control/limits.h"
 #include "control/params.h"
 #include "core/consts.h"
 #include "core/fmt.h"
+#include "struct/sensors.h"
 #include "trim/trim.h"
 
 static char g_line[CONSOLE_LINE_MAX + 1];
@@ -44,6 +46,7 @@ typedef struct {
 
 static void cmd_help(char **arg, unsigned n);
 static void print_trim_status(void);
+static void print_limits_status(const char *prefix);
 
 static void cmd_status(char **arg, unsigned n)
 {
@@ -96,6 +99,7 @@ static void cmd_status(char **arg, unsigned n)
     fmt_str(&f, " theta_1s_deg=");
     fmt_real(&f, op->theta_1s * RT_PER_DEG, 3);
     text_line(fmt_cstr(&f));
+    print_limits_status("status limits");
     print_trim_status();
     text_line("ok");
 }
@@ -119,7 +123,26 @@ static void cmd_operate(char **arg, unsigned n)
 {
     (void)arg;
     (void)n;
-    reply_rc(control_set_mode(EXEC_MODE_OPERATE));
+    const int rc = control_set_mode(EXEC_MODE_OPERATE);
+    limits_status_t ls;
+    limit_event_t ev;
+    char buf[160];
+    fmt_t f;
+    fmt_init(&f, buf, sizeof buf);
+    fmt_str(&f, "error: ");
+    if (rc == CONTROL_E_TRIPPED) {
+        limits_get_status(&ls);
+        ev = ls.trip;
+    } else if (rc != CONTROL_E_OVER_LIMIT || !limits_over(&ev)) {
+        reply_rc(rc);
+        return;
+    }
+    /* which channel, how far over, and what clears it */
+    fmt_str(&f, control_error_text(rc));
+    fmt_str(&f, " (");
+    report_put_limit(&f, &ev);
+    fmt_char(&f, ')');
+    text_line(fmt_cstr(&f));
 }
 
 static void cmd_hold(char **arg, unsigned n)
@@ -207,6 +230,68 @@ static void cmd_set(char **arg, unsigned n)
         return;
     }
     reply_rc(control_param_set((unsigned)id, (float)v));
+}
+
+/* One line: the limits' state, counters, the latched trip and the latest
+ * warning. */
+static void print_limits_status(const char *prefix)
+{
+    limits_status_t ls;
+    limits_get_status(&ls);
+    char buf[200];
+    fmt_t f;
+    fmt_init(&f, buf, sizeof buf);
+    fmt_str(&f, prefix);
+    fmt_str(&f, ls.tripped ? " state=TRIPPED" : ls.warnings ? " state=warning" : " state=ok");
+    fmt_str(&f, " trips=");
+    fmt_u64(&f, ls.trips);
+    fmt_str(&f, " warnings=");
+    fmt_u64(&f, ls.warnings);
+    if (ls.tripped) {
+        fmt_str(&f, " trip: ");
+        report_put_limit(&f, &ls.trip);
+    }
+    if (ls.warnings) {
+        fmt_str(&f, " latest warning: ");
+        report_put_limit(&f, &ls.warning);
+    }
+    text_line(fmt_cstr(&f));
+}
+
+/* limits: each limit (levels, unit, peak since the reset); limits reset. */
+static void cmd_limits(char **arg, unsigned n)
+{
+    if (n == 1) {
+        if (strcmp(arg[0], "reset") != 0) {
+            reply_error("limits | limits reset");
+            return;
+        }
+        limits_reset();
+        text_line("ok");
+        return;
+    }
+    print_limits_status("limits");
+    limits_status_t ls;
+    limits_get_status(&ls);
+    for (unsigned i = 0; i < LIMIT_COUNT; i++) {
+        char buf[128];
+        fmt_t f;
+        fmt_init(&f, buf, sizeof buf);
+        fmt_str(&f, "limit ");
+        fmt_str(&f, limit_info[i].name);
+        fmt_str(&f, " warn=");
+        fmt_real(&f, (real_t)limits_get_level(i, 0), 3);
+        fmt_str(&f, " trip=");
+        fmt_real(&f, (real_t)limits_get_level(i, 1), 3);
+        fmt_str(&f, " peak=");
+        fmt_real(&f, (real_t)ls.peak[i], 3);
+        fmt_str(&f, " at=");
+        fmt_str(&f, rotor_sensor_info[ls.peak_channel[i]].name);
+        fmt_str(&f, " unit=");
+        fmt_str(&f, limit_info[i].unit);
+        text_line(fmt_cstr(&f));
+    }
+    text_line("ok");
 }
 
 /* One status line of the trim (SI units, angles in deg). */
@@ -386,6 +471,7 @@ static const command_t g_commands[] = {
     { "get", 1, 1, cmd_get, "get PARAM" },
     { "set", 2, 2, cmd_set, "set PARAM VALUE" },
     { "trim", 0, 2, cmd_trim, "trim thrust=N [moments|flap|fx=F] | trim off | trim" },
+    { "limits", 0, 1, cmd_limits, "limits [reset]" },
     { "reset-stats", 0, 0, cmd_reset_stats, "reset-stats" },
     { "report", 1, 1, cmd_report, "report on|off" },
     { "stream", 1, 2, cmd_stream, "stream DEC [COUNT] | stream off" },

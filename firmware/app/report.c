@@ -8,6 +8,8 @@
 #include "rotor/rotor.h"
 
 static int g_report = 1;
+static uint32_t g_trip_seen, g_warn_seen; /* limits_status_t trip_seq, warn_seq reported */
+static uint32_t g_warn_mark = UINT32_MAX; /* second mark of the last warning line */
 static uint32_t g_marks_reported;
 static uint32_t g_stop_at; /* mark count at which to end the run, 0 = never */
 
@@ -116,6 +118,59 @@ void report_print_rotor(void)
     text_line(fmt_cstr(&f));
 }
 
+void report_put_limit(fmt_t *f, const limit_event_t *ev)
+{
+    if (ev->channel < 0) {
+        fmt_str(f, "none");
+        return;
+    }
+    fmt_str(f, rotor_sensor_info[ev->channel].name);
+    fmt_char(f, '=');
+    fmt_real(f, (real_t)ev->value, 3);
+    fmt_str(f, " > ");
+    fmt_real(f, (real_t)ev->level, 3);
+    fmt_char(f, ' ');
+    fmt_str(f, limit_info[ev->id].unit);
+    fmt_str(f, " at step ");
+    fmt_u64(f, ev->step);
+}
+
+/* A new trip at once; new warnings at most once per second of timer time. */
+static void report_limits(const exec_stats_t *s, int text)
+{
+    uint32_t trip_seq, warn_seq;
+    limits_get_seq(&trip_seq, &warn_seq);
+    if (trip_seq == g_trip_seen && (warn_seq == g_warn_seen || s->mark_count == g_warn_mark))
+        return;
+    limits_status_t ls;
+    limits_get_status(&ls);
+    char buf[128];
+    fmt_t f;
+    if (ls.trip_seq != g_trip_seen) {
+        g_trip_seen = ls.trip_seq;
+        if (text && ls.tripped) {
+            fmt_init(&f, buf, sizeof buf);
+            fmt_str(&f, "limit trip: ");
+            report_put_limit(&f, &ls.trip);
+            fmt_str(&f, ": HOLD (limits reset or ic clears)");
+            text_line(fmt_cstr(&f));
+        }
+    }
+    if (ls.warn_seq != g_warn_seen && s->mark_count != g_warn_mark) {
+        g_warn_seen = ls.warn_seq;
+        g_warn_mark = s->mark_count;
+        if (text) {
+            fmt_init(&f, buf, sizeof buf);
+            fmt_str(&f, "limit warning: ");
+            report_put_limit(&f, &ls.warning);
+            fmt_str(&f, " (warnings=");
+            fmt_u64(&f, ls.warnings);
+            fmt_char(&f, ')');
+            text_line(fmt_cstr(&f));
+        }
+    }
+}
+
 /* Once per second of timer time (the executive latches the timebase every
  * rate_hz ticks): how long those rate_hz ticks took on the timebase, which
  * must be one second, then the statistics. */
@@ -125,6 +180,7 @@ void report_poll(void)
     control_get_stats(&stats);
     const exec_stats_t *s = &stats;
     const int text = control_uart_owner() == UART_OWNER_TEXT;
+    report_limits(s, text);
     if (g_stop_at != 0 && s->mark_count >= g_stop_at) {
         if (text) {
             report_print_stats(1);

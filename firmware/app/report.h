@@ -7,13 +7,22 @@
 
 #include <stdint.h>
 
+#include "control/limits.h"
+#include "core/fmt.h"
+
 /* The statistics: one line of key=value pairs (durations in the timebase
  * unit named in the line), with detailed: tick gaps and every stage. */
 void report_print_stats(int detailed);
 /* The rotor in one line (SI units, mm for tip deflections). */
 void report_print_rotor(void);
 
-/* The once-per-second lines on or off. */
+/* A safety-limit crossing: `m_flap3=412.345 > 400.000 N m at step 1234`. */
+void report_put_limit(fmt_t *f, const limit_event_t *ev);
+
+/* The once-per-second lines on or off. A limit trip is reported as it
+ * happens, at the next background pass (`limit trip: ...: HOLD`), and new
+ * warnings at most once per second (`limit warning: ...`), either way:
+ * they are safety notices, not the periodic report. */
 void report_set(int on);
 /* End the run (exit status 0) after `seconds` more seconds of timer time,
  * printing the detailed statistics first. */

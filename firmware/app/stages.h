@@ -1,6 +1,6 @@
 /* stages.h - the fixed list of stages the executive runs every step: the
- * lock-step link, the rotor's processes in the order of MODEL.md 12, then
- * what hands the step's outputs to the background. */
+ * lock-step link, the rotor's processes in the order of MODEL.md 12, the
+ * safety limits, then what hands the step's outputs to the background. */
 #ifndef RTROTOR_STAGES_H
 #define RTROTOR_STAGES_H
 

@@ -4,6 +4,7 @@
 #include <stddef.h>
 
 #include "bsp.h"
+#include "control/limits.h"
 #include "core/consts.h"
 #include "math/trig.h"
 #include "rotor/rotor.h"
@@ -38,6 +39,8 @@ const char *control_error_text(int rc)
     case CONTROL_E_UNKNOWN: return "no such name or id";
     case CONTROL_E_CONFIG: return "executive or step timer did not start";
     case CONTROL_E_IC_ONLY: return "IC mode only: enter `ic` first";
+    case CONTROL_E_TRIPPED: return "a safety limit has tripped: `limits reset` or `ic` first";
+    case CONTROL_E_OVER_LIMIT: return "over a safety limit's trip level: raise it or enter `ic`";
     default: return "?";
     }
 }
@@ -76,7 +79,10 @@ void control_configure(const rotor_config_t *cfg, const scenario_t *sc)
 int control_ic_work(void)
 {
     ensure_configured();
-    return rotor_ic_scenario(&g_cfg, g_scenario);
+    const int rc = rotor_ic_scenario(&g_cfg, g_scenario);
+    if (rc == 0)
+        limits_reset(); /* a new run: no trip, no peaks */
+    return rc;
 }
 
 static uint32_t rate_hz(void)
@@ -174,6 +180,8 @@ static int start(void)
 int control_init(const exec_stage_t *stages, unsigned n_stages, int autostart)
 {
     ensure_configured();
+    if (limits_init() != 0)
+        return CONTROL_E_CONFIG; /* a limit whose record unit is unknown */
     g_stages = stages;
     g_n_stages = n_stages;
     const int rc = start();
@@ -191,6 +199,13 @@ int control_set_mode(exec_mode_t mode)
 {
     if (mode != EXEC_MODE_IC && mode != EXEC_MODE_OPERATE && mode != EXEC_MODE_HOLD)
         return CONTROL_E_RANGE;
+    if (mode == EXEC_MODE_OPERATE) {
+        limit_event_t ev;
+        if (limits_tripped())
+            return CONTROL_E_TRIPPED;
+        if (limits_over(&ev))
+            return CONTROL_E_OVER_LIMIT;
+    }
     if (mode == EXEC_MODE_IC)
         notify_reconfigure(); /* the step numbers restart */
     const int rc = from_exec(exec_set_mode(&g_exec, mode));

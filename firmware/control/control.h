@@ -26,13 +26,15 @@
 /* Outcomes; each has a sentence (control_error_text). */
 typedef enum {
     CONTROL_OK = 0,
-    CONTROL_E_RANGE = -1,     /* out of range, not finite, or not an allowed value */
-    CONTROL_E_MODE = -2,      /* not allowed in the current mode (e.g. IC mode only) */
-    CONTROL_E_FAULTED = -3,   /* a fault is latched: go through IC first */
-    CONTROL_E_IC_FAILED = -4, /* the IC failed; previous configuration restored */
-    CONTROL_E_UNKNOWN = -5,   /* no such parameter or scenario */
-    CONTROL_E_CONFIG = -6,    /* executive or step timer would not start */
-    CONTROL_E_IC_ONLY = -7,   /* changes what the IC builds from: IC mode only */
+    CONTROL_E_RANGE = -1,      /* out of range, not finite, or not an allowed value */
+    CONTROL_E_MODE = -2,       /* not allowed in the current mode (e.g. IC mode only) */
+    CONTROL_E_FAULTED = -3,    /* a fault is latched: go through IC first */
+    CONTROL_E_IC_FAILED = -4,  /* the IC failed; previous configuration restored */
+    CONTROL_E_UNKNOWN = -5,    /* no such parameter or scenario */
+    CONTROL_E_CONFIG = -6,     /* executive or step timer would not start */
+    CONTROL_E_IC_ONLY = -7,    /* changes what the IC builds from: IC mode only */
+    CONTROL_E_TRIPPED = -8,    /* OPERATE refused: a safety limit trip is latched */
+    CONTROL_E_OVER_LIMIT = -9, /* OPERATE refused: the held record is over a trip level */
 } control_rc_t;
 
 const char *control_error_text(int rc);
@@ -61,7 +63,12 @@ void control_tick(void);
  * target, outside the interrupt). */
 void control_poll(void);
 
-/* Mode change (exec.h transition table). Entering IC re-runs the IC. */
+/* Mode change (exec.h transition table). Entering IC re-runs the IC and
+ * clears the safety limits' latch (control/limits.h). OPERATE is refused
+ * while a limit trip is latched (CONTROL_E_TRIPPED: `limits reset` or IC
+ * first) and while the current record is over a trip level
+ * (CONTROL_E_OVER_LIMIT: it would trip again at once; raise the level or
+ * enter IC). */
 int control_set_mode(exec_mode_t mode);
 
 /* IC mode only, re-run the IC with roll-back. */

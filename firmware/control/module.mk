@@ -1,4 +1,4 @@
 # The control layer: the one door that changes the model's mode, its
-# configuration and its inputs; the parameter table.
-FW_SRCS += firmware/control/control.c firmware/control/params.c
-UNIT_TESTS += tests/firmware/control/test_control.c
+# configuration and its inputs; the parameter table; the safety limits.
+FW_SRCS += firmware/control/control.c firmware/control/params.c firmware/control/limits.c
+UNIT_TESTS += tests/firmware/control/test_control.c tests/firmware/control/test_limits.c

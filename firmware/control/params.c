@@ -4,6 +4,8 @@
 #include <string.h>
 
 #include "control/control.h"
+#include "control/limits.h"
+#include "core/consts.h"
 #include "core/real.h"
 
 /* clang-format off */
@@ -12,6 +14,12 @@
 #define REAL(n, u, lo, hi, field) { n, u, lo, hi, PARAM_IC, PARAM_K_REAL, 0, CFG(field) }
 #define INT(n, u, lo, hi, field) \
     { n, u, lo, hi, PARAM_IC | PARAM_INT, PARAM_K_INT, SIZE(field), CFG(field) }
+/* stored in rad/s (rotor_config_t), presented in deg/s like every operator angle */
+#define DEG(n, u, lo, hi, field) { n, u, lo, hi, PARAM_IC, PARAM_K_REAL_DEG, 0, CFG(field) }
+/* two per limited quantity, settable in any mode (docs/LIMITS.md) */
+#define LIMIT_PARAMS(f, nv, u, w, t, lo, hi) \
+    { "limit_" #f "_warn", u, lo, hi, 0, PARAM_K_LIMIT, 0, 2 * LIMIT_##f }, \
+    { "limit_" #f "_trip", u, lo, hi, 0, PARAM_K_LIMIT, 0, 2 * LIMIT_##f + 1 },
 
 const param_t control_params[] = {
     { "rpm", "rpm", (float)ROTOR_RPM_MIN, (float)ROTOR_RPM_MAX, PARAM_IC | PARAM_INT, PARAM_K_RPM, 0, 0 },
@@ -22,11 +30,12 @@ const param_t control_params[] = {
     REAL("rho", "kg/m^3", 0.5f, 1.5f, rho),
     REAL("temperature", "K", 200.0f, 330.0f, temperature),
     REAL("rate_v_tunnel", "m/s^2", 0.1f, 100.0f, rates.v_tunnel),
-    REAL("rate_alpha_s", "rad/s", 0.001f, 1.0f, rates.alpha_s),
-    REAL("rate_pitch", "rad/s", 0.001f, 10.0f, rates.pitch),
+    DEG("rate_alpha_s", "deg/s", 0.05f, 57.0f, rates.alpha_s),
+    DEG("rate_pitch", "deg/s", 0.05f, 570.0f, rates.pitch),
     REAL("pitch_horn", "m", 0.01f, 0.5f, pitch_horn),
     INT("inflow_type", "1", 0.0f, 1.0f, inflow_type),   /* 0 Type III, 1 Type I */
     INT("aero_on", "1", 0.0f, 1.0f, aero_on),
+    LIMITS_LIST(LIMIT_PARAMS)
 };
 /* clang-format on */
 const unsigned control_n_params = sizeof control_params / sizeof control_params[0];
@@ -98,12 +107,14 @@ int control_param_get(unsigned id, float *v)
     control_get_status(&st);
     const unsigned char *cfg = (const unsigned char *)&st.cfg;
     switch ((param_kind_t)p->kind) {
-    case PARAM_K_REAL: {
+    case PARAM_K_REAL:
+    case PARAM_K_REAL_DEG: {
         real_t x;
         memcpy(&x, cfg + p->offset, sizeof x);
-        *v = (float)x;
+        *v = (float)(p->kind == PARAM_K_REAL_DEG ? x * RT_PER_DEG : x);
         return CONTROL_OK;
     }
+    case PARAM_K_LIMIT: *v = limits_get_level(p->offset / 2u, p->offset & 1u); return CONTROL_OK;
     case PARAM_K_INT: *v = (float)int_read(cfg + p->offset, p->size); return CONTROL_OK;
     case PARAM_K_RPM: *v = (float)st.rpm; return CONTROL_OK;
     case PARAM_K_STEPS: *v = (float)st.steps_per_rev; return CONTROL_OK;
@@ -126,11 +137,15 @@ int control_param_set(unsigned id, float v)
         return CONTROL_E_IC_ONLY;
     unsigned char *cfg = (unsigned char *)&st.cfg;
     switch ((param_kind_t)p->kind) {
-    case PARAM_K_REAL: {
-        const real_t x = (real_t)v;
+    case PARAM_K_REAL:
+    case PARAM_K_REAL_DEG: {
+        const real_t x = p->kind == PARAM_K_REAL_DEG ? (real_t)v * RT_DEG : (real_t)v;
         memcpy(cfg + p->offset, &x, sizeof x);
         return control_reconfigure(&st.cfg);
     }
+    case PARAM_K_LIMIT:
+        return limits_set_level(p->offset / 2u, p->offset & 1u, v) == 0 ? CONTROL_OK
+                                                                        : CONTROL_E_RANGE;
     case PARAM_K_INT:
         int_write(cfg + p->offset, p->size, (int32_t)v);
         return control_reconfigure(&st.cfg);

@@ -123,12 +123,15 @@ void exec_tick(exec_t *ex)
     }
 
     uint32_t t = t0;
+    int hold = 0;
     for (unsigned i = 0; i < ex->cfg.n_stages; i++) {
         const int rc = ex->cfg.stages[i].run();
         const uint32_t t1 = ex->cfg.clock();
         span_add(&s->stage[i], t1 - t);
         t = t1;
-        if (rc != 0) {
+        if (rc == EXEC_STAGE_HOLD) {
+            hold = 1; /* the step's outputs are good: publish them, then hold */
+        } else if (rc != 0) {
             /* Freeze: later stages would work on a state that is no longer
              * trusted. The step still counts so its time is accounted. */
             ex->fault = rc;
@@ -137,6 +140,8 @@ void exec_tick(exec_t *ex)
             break;
         }
     }
+    if (hold && ex->mode == EXEC_MODE_OPERATE)
+        ex->mode = EXEC_MODE_HOLD;
     if (ex->cfg.n_stages == 0)
         t = ex->cfg.clock(); /* an empty step still has a measured end */
     const uint32_t d = t - t0;

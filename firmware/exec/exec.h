@@ -11,6 +11,8 @@
  * Transitions (anything else is refused and changes nothing):
  *   IC -> OPERATE       once the IC work has completed without a fault
  *   OPERATE -> HOLD     on request, or by itself when a stage reports a fault
+ *                       (at once) or asks for HOLD (EXEC_STAGE_HOLD: at the
+ *                       end of that step, no fault latched)
  *   HOLD -> OPERATE     on request, unless a fault is latched
  *   any -> IC           on request; runs the IC work, which clears the fault
  *
@@ -28,7 +30,7 @@
 
 #include <stdint.h>
 
-#define EXEC_MAX_STAGES 8
+#define EXEC_MAX_STAGES 9
 
 typedef enum { EXEC_MODE_IC = 0, EXEC_MODE_OPERATE = 1, EXEC_MODE_HOLD = 2 } exec_mode_t;
 
@@ -41,7 +43,13 @@ typedef enum {
     EXEC_E_IC_FAILED = -4,  /* the IC work reported an error; stays in IC */
 } exec_status_t;
 
-/* A stage returns 0, or a non-zero fault code that stops OPERATE (to HOLD). */
+/* A stage returns 0; EXEC_STAGE_HOLD: the rest of the step runs and the
+ * executive enters HOLD at its end, with no fault latched (a safety limit:
+ * the mode changes inside the step interrupt, at the step boundary, as for
+ * a fault, so the background never races the step for it); any other
+ * non-zero value is a fault code: the step stops there, the fault latches
+ * and the executive enters HOLD. */
+#define EXEC_STAGE_HOLD (-1)
 typedef int (*exec_stage_fn)(void);
 
 typedef struct {

@@ -118,7 +118,9 @@ static int from_control(int rc)
     switch (rc) {
     case CONTROL_OK: return PROTO_E_OK;
     case CONTROL_E_MODE:
-    case CONTROL_E_IC_ONLY: return PROTO_E_WRONG_MODE;
+    case CONTROL_E_IC_ONLY:
+    case CONTROL_E_TRIPPED:
+    case CONTROL_E_OVER_LIMIT: return PROTO_E_WRONG_MODE;
     case CONTROL_E_FAULTED: return PROTO_E_FAULTED;
     case CONTROL_E_IC_FAILED: return PROTO_E_IC_FAILED;
     case CONTROL_E_UNKNOWN: return PROTO_E_UNKNOWN_ID;
@@ -298,11 +300,16 @@ static int h_reset_counters(uint16_t seq, const uint8_t *q, size_t len)
 
 static int h_set_mode(uint16_t seq, const uint8_t *q, size_t len)
 {
-    (void)seq;
     (void)len;
     if (q[0] > EXEC_MODE_HOLD)
         return PROTO_E_BAD_VALUE;
-    return from_control(control_set_mode((exec_mode_t)q[0]));
+    const int rc = control_set_mode((exec_mode_t)q[0]);
+    if (rc == CONTROL_E_TRIPPED || rc == CONTROL_E_OVER_LIMIT) {
+        /* a safety limit refused OPERATE: say so, not just "wrong mode" */
+        reply_nak(PROTO_T_SET_MODE, seq, PROTO_E_WRONG_MODE, control_error_text(rc));
+        return REPLIED;
+    }
+    return from_control(rc);
 }
 
 static int h_get_inputs(uint16_t seq, const uint8_t *q, size_t len)

@@ -146,7 +146,13 @@ unsigned proto_n_params(void);
     X(mx_4c, "N m", 0.02f) X(mx_4s, "N m", 0.02f)                                    \
     X(my_4c, "N m", 0.02f) X(my_4s, "N m", 0.02f)                                    \
     X(trim_state, "1", 1.0f)     /* 0 off, 1 running, 2 converged, 3 failed */         \
-    X(trim_iteration, "1", 1.0f)
+    X(trim_iteration, "1", 1.0f)                                                     \
+    /* safety limits (control/limits.h): 0 ok, 1 a warning, 2 tripped (HOLD) */      \
+    X(limit_state, "1", 1.0f)                                                        \
+    X(limit_channel, "1", 1.0f)  /* catalog id of the trip, else the latest warning, -1 */ \
+    X(limit_value, "limit unit", 0.1f) /* its |value|, unit of its limit_* parameters */ \
+    X(limit_level, "limit unit", 0.1f) /* the level it crossed */                    \
+    X(limit_warnings, "1", 1.0f)
 /* clang-format on */
 enum {
     PROTO_N_SENSOR_CH = ROTOR_SENSOR_COUNT,

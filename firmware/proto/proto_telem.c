@@ -17,6 +17,7 @@
 
 #include "bsp.h"
 #include "control/control.h"
+#include "control/limits.h"
 #include "core/barrier.h"
 #include "core/consts.h"
 #include "core/spsc.h"
@@ -146,6 +147,7 @@ int proto_stage_telem(void)
     rotor_sensors_to_array(s, all);
     const aero_sat_t sat = rotor_saturation();
     const thrust_out_t *ho = rotor_thrust_out();
+    const limits_rt_t *lim = limits_rt();
 #define X PROTO_N_SENSOR_CH /* first extra channel */
     const float xf[PROTO_N_CHANNELS - X] = {
         [PROTO_CH_step_time - X] = (float)control_rt_step_time(),
@@ -162,6 +164,11 @@ int proto_stage_telem(void)
         [PROTO_CH_my_4s - X] = (float)ho->harm_b[THRUST_HS_MY][THRUST_HO_4],
         [PROTO_CH_trim_state - X] = (float)trim_state_now(),
         [PROTO_CH_trim_iteration - X] = (float)trim_iteration_now(),
+        [PROTO_CH_limit_state - X] = (float)lim->state,
+        [PROTO_CH_limit_channel - X] = (float)lim->channel,
+        [PROTO_CH_limit_value - X] = (float)lim->value,
+        [PROTO_CH_limit_level - X] = (float)lim->level,
+        [PROTO_CH_limit_warnings - X] = (float)lim->warnings,
     };
     tel_slot_t *slot = &g_tel[at];
     slot->step = s->step;

@@ -182,6 +182,31 @@ static void test_stage_fault_latches_hold(void **state)
     assert_int_equal(exec_set_mode(&ex, EXEC_MODE_OPERATE), EXEC_OK);
 }
 
+/* EXEC_STAGE_HOLD (a safety limit): the step runs to its end, then HOLD,
+ * no fault latched, so OPERATE is allowed again at once. */
+static void test_stage_hold_request(void **state)
+{
+    (void)state;
+    exec_run_ic(&ex);
+    exec_set_mode(&ex, EXEC_MODE_OPERATE);
+    fault_in[1] = EXEC_STAGE_HOLD;
+    tick_at_period();
+    assert_int_equal(ex.mode, EXEC_MODE_HOLD);
+    assert_int_equal(ex.fault, 0);
+    assert_int_equal(ex.fault_stage, -1);
+    assert_int_equal(runs[2], 1); /* the rest of the step ran */
+    exec_stats_t s;
+    exec_get_stats(&ex, &s);
+    assert_int_equal(s.steps, 1);
+    tick_at_period(); /* HOLD: frozen */
+    assert_int_equal(runs[0], 1);
+    fault_in[1] = 0;
+    assert_int_equal(exec_set_mode(&ex, EXEC_MODE_OPERATE), EXEC_OK);
+    tick_at_period();
+    assert_int_equal(ex.mode, EXEC_MODE_OPERATE);
+    assert_int_equal(runs[0], 2);
+}
+
 static void test_stage_and_step_timing(void **state)
 {
     (void)state;
@@ -290,6 +315,7 @@ int main(void)
         cmocka_unit_test_setup(test_ic_failure_stays_in_ic, setup),
         cmocka_unit_test_setup(test_stages_run_only_in_operate, setup),
         cmocka_unit_test_setup(test_stage_fault_latches_hold, setup),
+        cmocka_unit_test_setup(test_stage_hold_request, setup),
         cmocka_unit_test_setup(test_stage_and_step_timing, setup),
         cmocka_unit_test_setup(test_overrun_accounting, setup),
         cmocka_unit_test_setup(test_timing_across_clock_wrap, setup),
