@@ -20,6 +20,7 @@
 #include "rotor/rotor.h"
 #include "app/report.h"
 #include "control/control.h"
+#include "control/limits.h"
 #include "../control/control_status.h"
 
 
@@ -208,6 +209,66 @@ static void test_control_characters_and_status_fields(void **state)
     assert_non_null(strstr(s, "trim state=off"));
 }
 
+/* Issue 14, feature 2: `limits` lists every limit (levels, peak since the
+ * reset, unit); the levels are parameters (bad values refused, nothing
+ * changed); a trip is reported on its own, asynchronously, as the next
+ * background pass finds it; OPERATE is refused with the channel, value
+ * and level while the trip is latched and while the held record is still
+ * over; `limits reset` and a higher level let it go on. */
+static void test_limits_and_the_trip_line(void **state)
+{
+    (void)state;
+    const char *r = run("limits");
+    assert_non_null(strstr(r, "limits state=ok trips=0 warnings=0\r\n"));
+    assert_non_null(
+        strstr(r, "limit m_flap warn=310.000 trip=390.000 peak=0.000 at=m_flap1 unit=N m\r\n"));
+    assert_non_null(
+        strstr(r, "limit pitch warn=15.000 trip=19.000 peak=0.000 at=pitch1 unit=deg\r\n"));
+    assert_non_null(
+        strstr(r, "limit power warn=97.000 trip=120.000 peak=0.000 at=power unit=kW\r\nok\r\n"));
+    unsigned lines = 0;
+    for (const char *p = r; (p = strstr(p, "\nlimit ")) != NULL; p++)
+        lines++;
+    assert_int_equal(lines, LIMIT_COUNT);
+    assert_string_equal(run("limits bogus"), "error: limits | limits reset\r\n");
+    assert_non_null(
+        strstr(run("get limit_pitch_trip"), "param limit_pitch_trip=19.000000 unit=deg"));
+    assert_non_null(strstr(run("set limit_pitch_trip 0.1"), "error: value out of range"));
+    assert_non_null(strstr(run("set limit_pitch_warn 20"), "error: value out of range"));
+    assert_non_null(strstr(run("get limit_pitch_trip"), "param limit_pitch_trip=19.000000"));
+    assert_non_null(strstr(run("get limit_pitch_warn"), "param limit_pitch_warn=15.000000"));
+    /* scenario b: root pitch 8 + 1.5 cos psi - 4 sin psi reaches 12.1 deg */
+    assert_string_equal(run("set limit_pitch_warn 9"), "ok\r\n");
+    assert_string_equal(run("set limit_pitch_trip 10"), "ok\r\n");
+    assert_string_equal(run("operate"), "ok\r\n");
+    for (unsigned i = 0; i < 10; i++)
+        app_tick();
+    app_poll();
+    char out[1024];
+    ssize_t n = read(out_pipe[0], out, sizeof out - 1);
+    out[n > 0 ? n : 0] = '\0';
+    assert_non_null(strstr(out, "limit trip: pitch"));
+    assert_non_null(strstr(out, " > 10.000 deg at step 3: HOLD (limits reset or ic clears)\r\n"));
+    assert_non_null(strstr(out, "limit warning: pitch"));
+    assert_int_equal(cur_mode(), EXEC_MODE_HOLD);
+    assert_non_null(strstr(run("status"), "status limits state=TRIPPED trips=1 warnings="));
+    r = run("operate");
+    assert_non_null(
+        strstr(r, "error: a safety limit has tripped: `limits reset` or `ic` first (pitch"));
+    assert_non_null(strstr(r, " > 10.000 deg at step 3)\r\n"));
+    assert_int_equal(cur_mode(), EXEC_MODE_HOLD);
+    assert_string_equal(run("limits reset"), "ok\r\n");
+    r = run("operate");
+    assert_non_null(
+        strstr(r, "error: over a safety limit's trip level: raise it or enter `ic` (pitch"));
+    assert_int_equal(cur_mode(), EXEC_MODE_HOLD);
+    assert_string_equal(run("set limit_pitch_trip 19"), "ok\r\n");
+    assert_string_equal(run("set limit_pitch_warn 15"), "ok\r\n");
+    assert_string_equal(run("operate"), "ok\r\n");
+    assert_int_equal(cur_mode(), EXEC_MODE_OPERATE);
+    assert_string_equal(run("ic"), "ok\r\n");
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -218,6 +279,7 @@ int main(void)
         cmocka_unit_test_setup_teardown(test_status_and_stats_answer, setup, teardown),
         cmocka_unit_test_setup_teardown(test_parameters_and_trim, setup, teardown),
         cmocka_unit_test_setup_teardown(test_control_characters_and_status_fields, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_limits_and_the_trip_line, setup, teardown),
     };
     return cmocka_run_group_tests_name("console", tests, NULL, NULL);
 }

@@ -24,6 +24,8 @@
 #include "struct/sensors.h"
 #include "app/report.h"
 #include "control/control.h"
+#include "control/limits.h"
+#include "control/params.h"
 #include "../control/control_status.h"
 #include "trim/trim.h"
 
@@ -801,6 +803,65 @@ static void test_trim(void **state)
     assert_non_null(strstr((const char *)&f->p[PW_TRS_MESSAGE], "stopped"));
 }
 
+/* Issue 14, feature 2, over the wire: the limit levels are parameters
+ * (PARAM_SET by id, any mode); a trip shows in the telemetry extras
+ * (limit_state 2, the channel, its value and the level) in the frame of
+ * the step that tripped; OPERATE is refused with WRONG_MODE and the reason
+ * in the NAK text; IC clears the trip. */
+static void test_limit_trip_in_telemetry(void **state)
+{
+    (void)state;
+    expect_ack(request(PROTO_T_SET_MODE, "\x00", 1), PROTO_T_SET_MODE); /* IC: scenario b */
+    const int warn = param_find(control_params, control_n_params, "limit_pitch_warn");
+    const int trip = param_find(control_params, control_n_params, "limit_pitch_trip");
+    assert_true(warn >= 0 && trip >= 0);
+    uint8_t b[5];
+    param_write((uint8_t)warn, 9.0f, b);
+    expect_ack(request(PROTO_T_PARAM_SET, b, 5), PROTO_T_PARAM_SET);
+    param_write((uint8_t)trip, 10.0f, b);
+    expect_ack(request(PROTO_T_PARAM_SET, b, 5), PROTO_T_PARAM_SET);
+    param_write((uint8_t)trip, 8.0f, b); /* below its warning level */
+    expect_nak(request(PROTO_T_PARAM_SET, b, 5), PROTO_T_PARAM_SET, PROTO_E_BAD_VALUE);
+    assert_true(param_read((uint8_t)trip) == 10.0f);
+    const uint8_t sel[6] = { ROTOR_SI_step,        PROTO_CH_limit_state, PROTO_CH_limit_channel,
+                             PROTO_CH_limit_value, PROTO_CH_limit_level, PROTO_CH_limit_warnings };
+    telem_config(PROTO_FMT_F32, 1, 6, sel, PROTO_E_OK);
+    expect_ack(request(PROTO_T_SET_MODE, "\x01", 1), PROTO_T_SET_MODE);
+    ticks(10);
+    g_nf = 0;
+    poll_frames();
+    assert_int_equal(cur_mode(), EXEC_MODE_HOLD);
+    const frame_t *last = NULL;
+    for (int i = 0; i < g_nf; i++)
+        if (g_f[i].type == PROTO_T_TELEMETRY)
+            last = &g_f[i];
+    assert_non_null(last);
+    limits_status_t ls;
+    limits_get_status(&ls);
+    assert_int_equal(proto_get_u32(last->p), ls.trip.step); /* the tripping step's frame */
+    assert_true(proto_get_f32(&last->p[8]) == (float)ls.trip.step);
+    assert_true(proto_get_f32(&last->p[12]) == 2.0f);
+    const float ch = proto_get_f32(&last->p[16]);
+    assert_true(ch >= (float)ROTOR_SI_pitch && ch < (float)(ROTOR_SI_pitch + 4));
+    assert_true(ch == (float)ls.trip.channel);
+    assert_true(proto_get_f32(&last->p[20]) == ls.trip.value);
+    assert_true(proto_get_f32(&last->p[20]) > 10.0f);
+    assert_true(proto_get_f32(&last->p[24]) == 10.0f);
+    assert_true(proto_get_f32(&last->p[28]) >= 1.0f);
+    const frame_t *f = request(PROTO_T_SET_MODE, "\x01", 1);
+    expect_nak(f, PROTO_T_SET_MODE, PROTO_E_WRONG_MODE);
+    assert_memory_equal(&f->p[PW_NAK_TEXT], "a safety limit has tripped", 26);
+    assert_int_equal(cur_mode(), EXEC_MODE_HOLD);
+    telem_config(PROTO_FMT_F32, 1, 0, sel, PROTO_E_OK);
+    expect_ack(request(PROTO_T_SET_MODE, "\x00", 1), PROTO_T_SET_MODE);
+    limits_get_status(&ls);
+    assert_false(ls.tripped);
+    param_write((uint8_t)trip, 19.0f, b);
+    expect_ack(request(PROTO_T_PARAM_SET, b, 5), PROTO_T_PARAM_SET);
+    param_write((uint8_t)warn, 15.0f, b);
+    expect_ack(request(PROTO_T_PARAM_SET, b, 5), PROTO_T_PARAM_SET);
+}
+
 static void test_back_to_text(void **state)
 {
     (void)state;
@@ -829,6 +890,7 @@ int main(void)
         cmocka_unit_test(test_lockstep_fixed_delay_and_late_rule),
         cmocka_unit_test(test_lockstep_reproducible),
         cmocka_unit_test(test_trim),
+        cmocka_unit_test(test_limit_trip_in_telemetry),
         cmocka_unit_test(test_back_to_text),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
