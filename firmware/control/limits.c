@@ -46,6 +46,10 @@ static struct {
     real_t to_operator[LIMIT_COUNT];                  /* record unit -> operator unit */
     real_t warn[LIMIT_COUNT], trip[LIMIT_COUNT];      /* record unit: what the step compares */
     real_t peak[LIMIT_COUNT];
+    /* Below its gate a quantity needs no more than one compare per step:
+     * the peak while the peak is under the warning level (no warning
+     * state to follow), else -1 (the full check every step). */
+    real_t gate[LIMIT_COUNT];
     uint8_t peak_at[LIMIT_COUNT]; /* blade index of the peak */
     uint8_t over_warn[LIMIT_COUNT];
     uint8_t
@@ -59,10 +63,33 @@ static struct {
     limits_rt_t rt;
 } g;
 
+/* The telemetry view: the trip if latched, else the latest warning (at
+ * every event and reset, not every step). */
+static void rt_update(void)
+{
+    const limit_event_t *ev = g.tripped ? &g.trip_ev : &g.warn_ev;
+    g.rt.state = g.tripped ? 2u : g.warnings ? 1u : 0u;
+    g.rt.channel = (int16_t)ev->channel;
+    g.rt.value = (real_t)ev->value * g.to_operator[ev->id];
+    g.rt.level = (real_t)ev->level;
+    g.rt.warnings = g.warnings;
+}
+
+static void gate_update(unsigned id)
+{
+    g.gate[id] = g.peak[id] > g.warn[id] ? RC(-1.0) : g.peak[id];
+}
+
 static void level_apply(unsigned id)
 {
     g.warn[id] = (real_t)g.warn_op[id] * g.to_record[id];
     g.trip[id] = (real_t)g.trip_op[id] * g.to_record[id];
+    if (!(g.peak[id] > g.warn[id])) {
+        /* the peak is under the new warning level, so was the last step */
+        g.over_warn[id] = 0;
+        g.over_trip[id] = 0;
+    }
+    gate_update(id);
 }
 
 static void clear(void)
@@ -72,16 +99,15 @@ static void clear(void)
         g.peak_at[i] = 0;
         g.over_warn[i] = 0;
         g.over_trip[i] = 0;
+        gate_update(i);
     }
     g.trips = g.warnings = 0;
     g.tripped = 0;
     g.trip_ev.channel = g.warn_ev.channel = -1;
     g.trip_ev.id = g.warn_ev.id = 0;
     g.trip_ev.value = g.warn_ev.value = g.trip_ev.level = g.warn_ev.level = 0.0f;
-    g.rt.state = 0;
-    g.rt.channel = -1;
-    g.rt.value = g.rt.level = RC(0.0);
-    g.rt.warnings = 0;
+    g.trip_ev.step = g.warn_ev.step = 0;
+    rt_update();
 }
 
 int limits_init(void)
@@ -130,9 +156,10 @@ float limits_get_level(unsigned id, int trip)
     return trip ? g.trip_op[id] : g.warn_op[id];
 }
 
+/* |x| as one VABS (the builtin of the build's precision, inline, no libm) */
 static inline real_t abs_r(real_t x)
 {
-    return x < RC(0.0) ? -x : x;
+    return _Generic(x, float : __builtin_fabsf, double : __builtin_fabs)(x);
 }
 
 /* The largest |value| of each quantity in the record and its blade. */
@@ -170,51 +197,79 @@ static void event_set(limit_event_t *ev, unsigned q, uint8_t at, real_t value, f
     ev->step = step;
 }
 
+/* The step's full check of quantity q, whose largest |value| m is above
+ * its gate (a new peak, or a warning since the reset): peak and its blade,
+ * warning crossing, trip persistence. 1 if it trips now. */
+__attribute__((noinline)) static int check(unsigned q, real_t m, const real_t *v, uint32_t step,
+                                           int first)
+{
+    uint8_t at = 0;
+    for (unsigned k = 1; k < limit_info[q].n; k++)
+        if (abs_r(v[k]) > abs_r(v[at]))
+            at = (uint8_t)k;
+    if (m > g.peak[q]) {
+        g.peak[q] = m;
+        g.peak_at[q] = at;
+    }
+    const uint8_t w = m > g.warn[q];
+    if (w && !g.over_warn[q]) {
+        g.warnings++;
+        g.warn_seq++;
+        event_set(&g.warn_ev, q, at, m, g.warn_op[q], step);
+        rt_update();
+    }
+    g.over_warn[q] = w;
+    gate_update(q);
+    if (!(m > g.trip[q])) {
+        g.over_trip[q] = 0;
+        return 0;
+    }
+    if (g.over_trip[q] < LIMITS_TRIP_STEPS - 1u) {
+        g.over_trip[q]++;
+        return 0;
+    }
+    if (first && !g.tripped) {
+        event_set(&g.trip_ev, q, at, m, g.trip_op[q], step);
+        g.trip_seq++;
+    }
+    return 1;
+}
+
+static inline real_t max_r(real_t a, real_t b)
+{
+    return a > b ? a : b;
+}
+
+static inline real_t max4(const real_t v[ROTOR_N_BLADES])
+{
+    return max_r(max_r(abs_r(v[0]), abs_r(v[1])), max_r(abs_r(v[2]), abs_r(v[3])));
+}
+
 int limits_stage(void)
 {
     if (!g.ready)
         return 0;
     const rotor_sensors_t *s = rotor_sensors();
-    real_t m[LIMIT_COUNT];
-    uint8_t at[LIMIT_COUNT];
-    scan(s, m, at);
     int over = 0;
-    for (unsigned q = 0; q < LIMIT_COUNT; q++) {
-        if (m[q] > g.peak[q]) {
-            g.peak[q] = m[q];
-            g.peak_at[q] = at[q];
-        }
-        const uint8_t w = m[q] > g.warn[q];
-        if (w && !g.over_warn[q]) {
-            g.warnings++;
-            g.warn_seq++;
-            event_set(&g.warn_ev, q, at[q], m[q], g.warn_op[q], s->step);
-        }
-        g.over_warn[q] = w;
-        if (!(m[q] > g.trip[q])) {
-            g.over_trip[q] = 0;
-        } else if (g.over_trip[q] < LIMITS_TRIP_STEPS - 1u) {
-            g.over_trip[q]++;
-        } else {
-            g.over_trip[q] = LIMITS_TRIP_STEPS - 1u;
-            if (!over && !g.tripped) {
-                event_set(&g.trip_ev, q, at[q], m[q], g.trip_op[q], s->step);
-                g.trip_seq++;
-            }
-            over = 1;
-        }
+    /* per quantity: its largest |value| (4 absolute values, 3 compares),
+     * then one compare against its gate; the full check is rare */
+#define LIMIT_MAX_4(v) max4(v)
+#define LIMIT_MAX_1(v) abs_r(v)
+#define LIMIT_CHECK(f, n, u, w, t, lo, hi) \
+    { \
+        const real_t m = LIMIT_MAX_##n(s->f); \
+        if (m > g.gate[LIMIT_##f]) \
+            over |= check(LIMIT_##f, m, (const real_t *)&s->f, s->step, !over); \
     }
+    LIMITS_LIST(LIMIT_CHECK)
+#undef LIMIT_CHECK
+#undef LIMIT_MAX_1
+#undef LIMIT_MAX_4
     if (over) {
         g.trips++;
         g.tripped = 1;
+        rt_update();
     }
-    /* the telemetry view: the trip if latched, else the latest warning */
-    const limit_event_t *ev = g.tripped ? &g.trip_ev : &g.warn_ev;
-    g.rt.state = g.tripped ? 2u : g.warnings ? 1u : 0u;
-    g.rt.channel = (int16_t)ev->channel;
-    g.rt.value = (real_t)ev->value * g.to_operator[ev->id];
-    g.rt.level = (real_t)ev->level;
-    g.rt.warnings = g.warnings;
     return over ? EXEC_STAGE_HOLD : 0;
 }
 
