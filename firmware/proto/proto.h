@@ -130,9 +130,9 @@ void proto_dispatch(uint8_t type, uint16_t seq, const uint8_t *p, size_t len);
 unsigned proto_n_params(void);
 
 /* Channel catalog: the rotor sensor record (struct/sensors.h, ids 0..44),
- * then PROTO_EXTRA_LIST: executive figures and the 4/rev hub loads of the
- * harmonic analysis (ids 51..56). X(id name, unit or NULL for the timebase
- * unit, int16 lsb). */
+ * then PROTO_EXTRA_LIST: executive figures, the 4/rev hub loads of the
+ * harmonic analysis (ids 51..56), the trim (57, 58) and the safety limits
+ * (59..63). X(id name, unit or NULL for the timebase unit, int16 lsb). */
 /* clang-format off */
 #define PROTO_EXTRA_LIST(X)                                                          \
     X(step_time, NULL, 1.0f)     /* tick entry to the TELEM stage, timebase counts */ \
