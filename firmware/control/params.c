@@ -114,7 +114,9 @@ int control_param_get(unsigned id, float *v)
         *v = (float)(p->kind == PARAM_K_REAL_DEG ? x * RT_PER_DEG : x);
         return CONTROL_OK;
     }
-    case PARAM_K_LIMIT: *v = limits_get_level(p->offset / 2u, p->offset & 1u); return CONTROL_OK;
+    case PARAM_K_LIMIT:
+        *v = limits_get_level(p->offset / 2u, (p->offset & 1u) != 0);
+        return CONTROL_OK;
     case PARAM_K_INT: *v = (float)int_read(cfg + p->offset, p->size); return CONTROL_OK;
     case PARAM_K_RPM: *v = (float)st.rpm; return CONTROL_OK;
     case PARAM_K_STEPS: *v = (float)st.steps_per_rev; return CONTROL_OK;
@@ -144,8 +146,8 @@ int control_param_set(unsigned id, float v)
         return control_reconfigure(&st.cfg);
     }
     case PARAM_K_LIMIT:
-        return limits_set_level(p->offset / 2u, p->offset & 1u, v) == 0 ? CONTROL_OK
-                                                                        : CONTROL_E_RANGE;
+        return limits_set_level(p->offset / 2u, (p->offset & 1u) != 0, v) == 0 ? CONTROL_OK
+                                                                               : CONTROL_E_RANGE;
     case PARAM_K_INT:
         int_write(cfg + p->offset, p->size, (int32_t)v);
         return control_reconfigure(&st.cfg);
