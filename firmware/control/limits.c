@@ -16,17 +16,18 @@ const limit_info_t limit_info[LIMIT_COUNT] = {
 };
 /* clang-format on */
 
-/* Units the levels and the record may be in: the SI value of one unit and
- * its dimension. */
+/* Units the levels and the record may be in: the SI value of one unit, its
+ * reciprocal (so that no conversion divides) and its dimension. */
 typedef enum { DIM_MOMENT, DIM_FORCE, DIM_LENGTH, DIM_ANGLE, DIM_POWER } dim_t;
 static const struct {
     const char *unit;
-    real_t si;
+    real_t si, per_si;
     dim_t dim;
 } g_units[] = {
-    { "N m", RC(1.0), DIM_MOMENT }, { "N", RC(1.0), DIM_FORCE },   { "m", RC(1.0), DIM_LENGTH },
-    { "mm", RC(1e-3), DIM_LENGTH }, { "rad", RC(1.0), DIM_ANGLE }, { "deg", RT_DEG, DIM_ANGLE },
-    { "W", RC(1.0), DIM_POWER },    { "kW", RC(1e3), DIM_POWER },
+    { "N m", RC(1.0), RC(1.0), DIM_MOMENT }, { "N", RC(1.0), RC(1.0), DIM_FORCE },
+    { "m", RC(1.0), RC(1.0), DIM_LENGTH },   { "mm", RC(1e-3), RC(1e3), DIM_LENGTH },
+    { "rad", RC(1.0), RC(1.0), DIM_ANGLE },  { "deg", RT_DEG, RT_PER_DEG, DIM_ANGLE },
+    { "W", RC(1.0), RC(1.0), DIM_POWER },    { "kW", RC(1e3), RC(1e-3), DIM_POWER },
 };
 #define N_UNITS (sizeof g_units / sizeof g_units[0])
 
@@ -121,8 +122,9 @@ int limits_init(void)
             rc = -1;
             continue;
         }
-        g.to_record[i] = g_units[op].si / g_units[rec].si; /* background: divide */
-        g.to_operator[i] = g_units[rec].si / g_units[op].si;
+        /* the same unit: exactly 1 (deg x per-deg would round) */
+        g.to_record[i] = op == rec ? RC(1.0) : g_units[op].si * g_units[rec].per_si;
+        g.to_operator[i] = op == rec ? RC(1.0) : g_units[rec].si * g_units[op].per_si;
         g.warn_op[i] = limit_info[i].warn;
         g.trip_op[i] = limit_info[i].trip;
         level_apply(i);
