@@ -53,8 +53,7 @@ static struct {
     real_t gate[LIMIT_COUNT];
     uint8_t peak_at[LIMIT_COUNT]; /* blade index of the peak */
     uint8_t over_warn[LIMIT_COUNT];
-    uint8_t
-        over_trip[LIMIT_COUNT]; /* consecutive steps over the trip level, to LIMITS_TRIP_STEPS */
+    uint8_t over_trip[LIMIT_COUNT]; /* steps in a row over the trip level, < LIMITS_TRIP_STEPS */
     uint32_t trips, warnings;
     uint32_t trip_seq, warn_seq;    /* not cleared: readers see every new event */
     limit_event_t trip_ev, warn_ev; /* value in the record unit, level as set */
@@ -119,7 +118,8 @@ int limits_init(void)
         const int op = unit_find(limit_info[i].unit);
         const int rec = unit_find(rotor_sensor_info[limit_info[i].channel].unit);
         if (op < 0 || rec < 0 || g_units[op].dim != g_units[rec].dim) {
-            rc = -1;
+            g.warn[i] = g.trip[i] = g.to_record[i] = g.to_operator[i] = RC(0.0);
+            rc = -1; /* trips at once; the caller does not start */
             continue;
         }
         /* the same unit: exactly 1 (deg x per-deg would round) */
