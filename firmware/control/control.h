@@ -35,6 +35,8 @@ typedef enum {
     CONTROL_E_CONFIG = -6,    /* executive or step timer would not start */
     CONTROL_E_IC_ONLY = -7,   /* changes what the IC builds from: IC mode only */
     CONTROL_E_TABLES = -8,    /* the advancing tip would leave the section tables */
+    CONTROL_E_TRIPPED = -9,    /* OPERATE refused: a safety limit trip is latched */
+    CONTROL_E_OVER_LIMIT = -10, /* OPERATE refused: the held record is over a trip level */
 } control_rc_t;
 
 /* The sentence of an outcome, at most CONTROL_TEXT_MAX bytes with its NUL
@@ -66,7 +68,12 @@ void control_tick(void);
  * target, outside the interrupt). */
 void control_poll(void);
 
-/* Mode change (exec.h transition table). Entering IC re-runs the IC. */
+/* Mode change (exec.h transition table). Entering IC re-runs the IC and
+ * clears the safety limits' latch (control/limits.h). OPERATE is refused
+ * while a limit trip is latched (CONTROL_E_TRIPPED: `limits reset` or IC
+ * first) and while the current record is over a trip level
+ * (CONTROL_E_OVER_LIMIT: it would trip again at once; raise the level or
+ * enter IC). */
 int control_set_mode(exec_mode_t mode);
 
 /* IC mode only, re-run the IC with roll-back. */
