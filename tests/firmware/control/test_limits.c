@@ -187,8 +187,8 @@ static void test_bad_levels_change_nothing(void **state)
  * deg, must be 8 deg to float rounding (1e-4 deg) whether the record
  * carries rad or deg. The other quantities against the documented hover
  * (docs/ROTOR.md, scenario a): power 56.8 kW, tip flap 5.1 mm, elastic tip
- * torsion -1.96 deg - within a factor 1.5, which a slip of a unit factor
- * (1000, 57.3) cannot meet. It fails if the record's unit and the levels'
+ * torsion -1.96 deg, in the levels' units (W, m, deg) - within a factor
+ * 1.5, which a slip of a unit factor (1000, 57.3) cannot meet. It fails if the record's unit and the levels'
  * conversion disagree. */
 static void test_units_against_the_record(void **state)
 {
@@ -198,8 +198,9 @@ static void test_units_against_the_record(void **state)
     steps(1);
     limits_status_t ls = lstatus();
     assert_true(fabs(D(ls.peak[LIMIT_pitch]) - 8.0) < 1e-4);
-    assert_true(D(ls.peak[LIMIT_power]) > 56.8 / 1.5 && D(ls.peak[LIMIT_power]) < 56.8 * 1.5);
-    assert_true(D(ls.peak[LIMIT_tip_flap]) > 5.1 / 1.5 && D(ls.peak[LIMIT_tip_flap]) < 5.1 * 1.5);
+    assert_true(D(ls.peak[LIMIT_power]) > 56.8e3 / 1.5 && D(ls.peak[LIMIT_power]) < 56.8e3 * 1.5);
+    assert_true(D(ls.peak[LIMIT_tip_flap]) > 5.1e-3 / 1.5 &&
+                D(ls.peak[LIMIT_tip_flap]) < 5.1e-3 * 1.5);
     assert_true(D(ls.peak[LIMIT_tip_tor]) > 1.96 / 1.5 && D(ls.peak[LIMIT_tip_tor]) < 1.96 * 1.5);
     /* and the comparison itself: a trip level just under 8 deg trips, one
      * just over does not (levels converted once, the step compares) */
