@@ -6,7 +6,12 @@
 # Scripts after "--board NAME ELF" run with RTROTOR_BOARD=NAME and
 # RTROTOR_ELF=ELF (per-board tests); their results are labelled [NAME].
 # Usage: run_tests.sh BIN... -- SCRIPT... [--board NAME ELF SCRIPT...]...
+# Each test has a time bound (TEST_TIMEOUT seconds, default 900): a hung test
+# fails instead of stopping the run. A program's output goes through a file,
+# so that a child it left running cannot hold the runner on an open pipe.
 set -u
+tmo=${TEST_TIMEOUT:-900}
+outf=$(mktemp); trap 'rm -f "$outf"' EXIT
 passed=0; failed=0; failures=()
 mode=bin; label=""
 while [ $# -gt 0 ]; do
@@ -17,7 +22,10 @@ while [ $# -gt 0 ]; do
   fi
   echo "=== $t$label"
   if [ "$mode" = bin ]; then
-    out=$("$t" 2>&1); rc=$?
+    timeout -k 10 "$tmo" "$t" > "$outf" 2>&1; rc=$?
+    out=$(cat "$outf")
+    [ "$rc" -eq 124 ] && out="$out
+TIMEOUT: $t ran longer than $tmo s"
     printf '%s\n' "$out"
     p=$(printf '%s\n' "$out" | sed -n 's/^\[  PASSED  \] \([0-9]*\) test.*/\1/p' | awk '{s+=$1} END {print s+0}')
     f=$(printf '%s\n' "$out" | sed -n 's/^\[  FAILED  \] \([0-9]*\) test.*/\1/p' | awk '{s+=$1} END {print s+0}')
@@ -25,7 +33,7 @@ while [ $# -gt 0 ]; do
     passed=$((passed + p)); failed=$((failed + f))
     [ "$f" -eq 0 ] || failures+=("$t")
   else
-    if bash "$t"; then passed=$((passed + 1)); else failed=$((failed + 1)); failures+=("$t$label"); fi
+    if timeout -k 10 "$tmo" bash "$t"; then passed=$((passed + 1)); else failed=$((failed + 1)); failures+=("$t$label"); fi
   fi
 done
 echo

@@ -26,16 +26,16 @@
 /* Outcomes; each has a sentence (control_error_text). */
 typedef enum {
     CONTROL_OK = 0,
-    CONTROL_E_RANGE = -1,     /* out of range, not finite, or not an allowed value */
-    CONTROL_E_MODE = -2,      /* not allowed in the current mode (e.g. IC mode only) */
-    CONTROL_E_FAULTED = -3,   /* a fault is latched: go through IC first */
-    CONTROL_E_IC_FAILED = -4, /* the IC failed (the text names the step and why); a
+    CONTROL_E_RANGE = -1,       /* out of range, not finite, or not an allowed value */
+    CONTROL_E_MODE = -2,        /* not allowed in the current mode (e.g. IC mode only) */
+    CONTROL_E_FAULTED = -3,     /* a fault is latched: go through IC first */
+    CONTROL_E_IC_FAILED = -4,   /* the IC failed (the text names the step and why); a
                                * reconfiguration restores the previous one */
-    CONTROL_E_UNKNOWN = -5,   /* no such parameter or scenario */
-    CONTROL_E_CONFIG = -6,    /* executive or step timer would not start */
-    CONTROL_E_IC_ONLY = -7,   /* changes what the IC builds from: IC mode only */
-    CONTROL_E_TABLES = -8,    /* the advancing tip would leave the section tables */
-    CONTROL_E_TRIPPED = -9,    /* OPERATE refused: a safety limit trip is latched */
+    CONTROL_E_UNKNOWN = -5,     /* no such parameter or scenario */
+    CONTROL_E_CONFIG = -6,      /* executive or step timer would not start */
+    CONTROL_E_IC_ONLY = -7,     /* changes what the IC builds from: IC mode only */
+    CONTROL_E_TABLES = -8,      /* the advancing tip would leave the section tables */
+    CONTROL_E_TRIPPED = -9,     /* OPERATE refused: a safety limit trip is latched */
     CONTROL_E_OVER_LIMIT = -10, /* OPERATE refused: the held record is over a trip level */
 } control_rc_t;
 

@@ -136,7 +136,7 @@ check_defaults() {
                 pre = "c->" sym " = "; k = index(l, pre)
                 if (k > 0 && substr(l, 1, k - 1) ~ /^[ \t]*$/) { l = substr(l, k + length(pre)); sub(/;.*/, "", l); return l }
             } else if (path ~ /params\.c$/) {
-                if (l ~ /^[ \t]*(REAL|INT)\("/ || l ~ /^[ \t]*\{ "/) { split(l, Q, "\""); if (Q[2] == sym) return l }
+                if (l ~ /^[ \t]*(REAL|INT|DEG)\("/ || l ~ /^[ \t]*\{ "/) { split(l, Q, "\""); if (Q[2] == sym) return l }
             } else if (path ~ /aero_naca23012\.c$/) {
                 pre = "." sym " = {"; k = index(l, pre)
                 if (k > 0) { l = substr(l, k + length(pre)); sub(/}.*/, "", l); return l }
@@ -184,6 +184,7 @@ check_defaults() {
                 e = E[s]
                 if (path ~ /params\.c$/) {
                     split(e, Q, "\""); unit_code = Q[4]
+                    if (e ~ /^[ \t]*DEG\(/) degs = 1 # a parameter presented in deg (params.c: DEG)
                     gsub(/"[^"]*"/, "", e)
                     m = nums(e, W); for (j = 1; j <= m && j <= 2; j++) C[++nc] = W[j]
                 } else if (path ~ /aero_naca23012\.c$/) {

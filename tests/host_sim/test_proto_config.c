@@ -34,7 +34,7 @@
 #define MAX_PARAMS 64
 static char g_name[MAX_PARAMS][32];
 static unsigned g_n_params;
-static int g_id_rpm = -1, g_id_steps = -1;
+static int g_id_rpm = -1, g_id_steps = -1, g_id_scenario = -1;
 
 static void on_link_failure(const char *msg)
 {
@@ -56,6 +56,16 @@ static void start(const char *const argv[])
 {
     link_spawn(argv, 0);
     (void)link_open();
+}
+
+/* After each test, passed or failed: no simulator left running (a failed
+ * assertion skips finish(); an orphan holding the output pipe would hang
+ * the test runner). */
+static int stop_child(void **state)
+{
+    (void)state;
+    link_terminate();
+    return 0;
 }
 
 /* Ends the program the clean way: text console, `exit 0`, status 0. */
@@ -96,8 +106,10 @@ static void read_params(float *v)
             g_id_rpm = (int)i;
         if (!strcmp(g_name[i], "steps_per_rev"))
             g_id_steps = (int)i;
+        if (!strcmp(g_name[i], "scenario"))
+            g_id_scenario = (int)i;
     }
-    assert_true(g_id_rpm >= 0 && g_id_steps >= 0);
+    assert_true(g_id_rpm >= 0 && g_id_steps >= 0 && g_id_scenario >= 0);
 }
 
 static const link_frame_t *param_set(int id, float value)
@@ -197,6 +209,13 @@ static void test_out_of_range_rotor_is_nakked(void **state)
         assert_nak(param_set(g_id_steps, bad_steps[i]), PROTO_E_BAD_VALUE, "value out of range");
         assert_unchanged(before, 1050, 60, 0);
     }
+    /* the top of the range in scenario b's forward flight: the advancing tip
+     * would pass the section tables' Mach range - refused with the step and
+     * the reason, nothing changed; in hover (scenario a) it is inside */
+    assert_nak(param_set(g_id_rpm, 1400.0f), PROTO_E_IC_FAILED,
+               "initial-condition computation failed in AERO: the advancing tip");
+    assert_unchanged(before, 1050, 60, 0);
+    assert_int_equal(param_set(g_id_scenario, 0.0f)->type, PROTO_T_ACK);
     /* the ends of the range work: 1400 rpm x 60 = 1400 Hz, 500 rpm x 240 */
     assert_int_equal(param_set(g_id_rpm, 1400.0f)->type, PROTO_T_ACK);
     assert_int_equal(proto_get_u32(&link_request(PROTO_T_HELLO, NULL, 0)->p[PW_HELLO_RATE_HZ]),
@@ -207,6 +226,7 @@ static void test_out_of_range_rotor_is_nakked(void **state)
                      2000);
     assert_int_equal(param_set(g_id_steps, 60.0f)->type, PROTO_T_ACK);
     assert_int_equal(param_set(g_id_rpm, 1050.0f)->type, PROTO_T_ACK);
+    assert_int_equal(param_set(g_id_scenario, 1.0f)->type, PROTO_T_ACK);
     assert_unchanged(before, 1050, 60, 0);
     /* the NAKs are counted by code */
     const link_frame_t *s = link_request(PROTO_T_STATS, NULL, 0);
@@ -225,13 +245,15 @@ static void test_failed_ic_is_nakked_and_rolled_back(void **state)
     float before[MAX_PARAMS];
     read_params(before);
     set_mode(0);
-    assert_nak(param_set(g_id_rpm, 600.0f), PROTO_E_IC_FAILED, "IC failed");
+    assert_nak(param_set(g_id_rpm, 600.0f), PROTO_E_IC_FAILED,
+               "initial-condition computation failed in ");
     assert_unchanged(before, 1050, 60, 0);
     /* the same blade above its critical speed: the IC runs, so the NAK
      * was the rotor speed's and not a harness that cannot start */
     assert_int_equal(param_set(g_id_rpm, 800.0f)->type, PROTO_T_ACK);
     assert_int_equal(param_set(g_id_rpm, 1050.0f)->type, PROTO_T_ACK);
-    assert_nak(param_set(g_id_rpm, 699.0f), PROTO_E_IC_FAILED, "IC failed");
+    assert_nak(param_set(g_id_rpm, 699.0f), PROTO_E_IC_FAILED,
+               "initial-condition computation failed in ");
     assert_unchanged(before, 1050, 60, 0);
     /* the restored model runs as the default rotor does */
     const float thrust = thrust_at_step(60);
@@ -247,8 +269,8 @@ int main(void)
     link_set_name("test_proto_config");
     link_set_fail_hook(on_link_failure);
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_out_of_range_rotor_is_nakked),
-        cmocka_unit_test(test_failed_ic_is_nakked_and_rolled_back),
+        cmocka_unit_test_teardown(test_out_of_range_rotor_is_nakked, stop_child),
+        cmocka_unit_test_teardown(test_failed_ic_is_nakked_and_rolled_back, stop_child),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

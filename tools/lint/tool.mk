@@ -22,10 +22,10 @@ LINT_HDRS := $(wildcard firmware/*.h firmware/*/*.h bsp/*/*.h)
 CPPCHECK_FLAGS := -q --std=c11 --enable=warning,style,performance,portability --inline-suppr \
                   --error-exitcode=1 --suppress=missingIncludeSystem \
                   --suppressions-list=tools/lint/cppcheck.supp
-TIDY_HOST_FLAGS := -std=c11 $(INCS) -Ibsp/host -D_GNU_SOURCE
+TIDY_HOST_FLAGS := -std=c11 $(INCS) -Ibsp/host -Itools -D_GNU_SOURCE
 TIDY_ARM_FLAGS   = --target=arm-none-eabi -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16 \
                    -ffreestanding -std=c11 $(INCS) $(BSP_CFLAGS)
-ANALYZER_FLAGS := -std=c11 -O1 -fanalyzer $(WARN) $(INCS) -Ibsp/host -D_GNU_SOURCE
+ANALYZER_FLAGS := -std=c11 -O1 -fanalyzer $(WARN) $(INCS) -Ibsp/host -Itools -D_GNU_SOURCE
 ANALYZER_CFG_float := -Wdouble-promotion
 ANALYZER_CFG_ref   := -DRTROTOR_REFERENCE
 ANALYZER_CFG_int16 := -Wdouble-promotion -DRTROTOR_AERO_INT16
@@ -40,7 +40,7 @@ endef
 
 $(LINT_DIR)/cppcheck/host/%.ok: %.c $(LINT_HDRS) tools/lint/cppcheck.supp
 	@echo "  CPPCHECK $<"
-	$(call lint_run,$(CPPCHECK) $(CPPCHECK_FLAGS) $(INCS) -Ibsp/host $<)
+	$(call lint_run,$(CPPCHECK) $(CPPCHECK_FLAGS) $(INCS) -Ibsp/host -Itools $<)
 $(LINT_DIR)/cppcheck/$(BOARD)/%.ok: %.c $(LINT_HDRS) tools/lint/cppcheck.supp
 	@echo "  CPPCHECK [$(BOARD)] $<"
 	$(call lint_run,$(CPPCHECK) $(CPPCHECK_FLAGS) $(INCS) $(BSP_CFLAGS) $<)

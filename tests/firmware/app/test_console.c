@@ -224,8 +224,8 @@ static void test_limits_and_the_trip_line(void **state)
         strstr(r, "limit m_flap warn=310.000 trip=390.000 peak=0.000 at=m_flap1 unit=N m\r\n"));
     assert_non_null(
         strstr(r, "limit pitch warn=15.000 trip=19.000 peak=0.000 at=pitch1 unit=deg\r\n"));
-    assert_non_null(
-        strstr(r, "limit power warn=97000.000 trip=120000.000 peak=0.000 at=power unit=W\r\nok\r\n"));
+    assert_non_null(strstr(
+        r, "limit power warn=97000.000 trip=120000.000 peak=0.000 at=power unit=W\r\nok\r\n"));
     unsigned lines = 0;
     for (const char *p = r; (p = strstr(p, "\nlimit ")) != NULL; p++)
         lines++;
