@@ -12,7 +12,7 @@
 set -u
 tmo=${TEST_TIMEOUT:-900}
 outf=$(mktemp); trap 'rm -f "$outf"' EXIT
-passed=0; failed=0; failures=()
+passed=0; failed=0; failures=(); times=()
 mode=bin; label=""
 while [ $# -gt 0 ]; do
   t=$1; shift
@@ -21,6 +21,7 @@ while [ $# -gt 0 ]; do
     export RTROTOR_BOARD=$1 RTROTOR_ELF=$2; label=" [$1]"; shift 2; continue
   fi
   echo "=== $t$label"
+  t0=$SECONDS
   if [ "$mode" = bin ]; then
     timeout -k 10 "$tmo" "$t" > "$outf" 2>&1; rc=$?
     out=$(cat "$outf")
@@ -35,8 +36,11 @@ TIMEOUT: $t ran longer than $tmo s"
   else
     if timeout -k 10 "$tmo" bash "$t"; then passed=$((passed + 1)); else failed=$((failed + 1)); failures+=("$t$label"); fi
   fi
+  times+=("$((SECONDS - t0)) $t$label")
 done
 echo
+echo "slowest (s):"
+printf '%s\n' "${times[@]+"${times[@]}"}" | sort -rn | head -8 | sed 's/^/  /'
 for f in "${failures[@]+"${failures[@]}"}"; do echo "FAILED: $f"; done
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]
