@@ -10,6 +10,7 @@
 #include "bsp.h"
 #include "control/control.h"
 #include "control/params.h"
+#include "proto/proto_units.h"
 #include "rotor/rotor.h"
 #include "trim/trim.h"
 
@@ -332,14 +333,14 @@ static int h_get_inputs(uint16_t seq, const uint8_t *q, size_t len)
     };
     size_t n = PW_INPUTS_OPERATOR;
     for (int i = 0; i < PW_OP_COUNT; i++, n += 4)
-        proto_put_f32(&p[n], (float)op[i]);
+        proto_put_f32(&p[n], i == PW_OP_V_TUNNEL ? (float)op[i] : proto_rad_to_deg(op[i]));
     for (int i = 0; i < PITCH_MAX_HARMONICS; i++, n += PW_INPUTS_HARMONIC_SIZE) {
         p[n] = (uint8_t)in.harmonic[i].order;
-        proto_put_f32(&p[n + 1], (float)in.harmonic[i].amplitude);
-        proto_put_f32(&p[n + 5], (float)in.harmonic[i].phase);
+        proto_put_f32(&p[n + 1], proto_rad_to_deg(in.harmonic[i].amplitude));
+        proto_put_f32(&p[n + 5], proto_rad_to_deg(in.harmonic[i].phase));
     }
     for (int k = 0; k < PITCH_N_BLADES; k++, n += 4)
-        proto_put_f32(&p[n], (float)in.dtheta[k]);
+        proto_put_f32(&p[n], proto_rad_to_deg(in.dtheta[k]));
     proto_send(PROTO_T_INPUTS_R, p, n);
     return REPLIED;
 }
@@ -357,7 +358,8 @@ static int h_set_operator(uint16_t seq, const uint8_t *q, size_t len)
     };
     if (q[0] >= PW_OP_COUNT)
         return PROTO_E_UNKNOWN_ID;
-    *field[q[0]] = (real_t)proto_get_f32(&q[1]);
+    const float v = proto_get_f32(&q[1]); /* m/s, or deg */
+    *field[q[0]] = q[0] == PW_OP_V_TUNNEL ? (real_t)v : proto_deg_to_rad(v);
     return from_control(control_set_inputs(&in));
 }
 
@@ -371,8 +373,8 @@ static int h_set_harmonic(uint16_t seq, const uint8_t *q, size_t len)
     pitch_in_t in;
     control_get_inputs(&in);
     in.harmonic[slot].order = q[PW_HARM_ORDER];
-    in.harmonic[slot].amplitude = (real_t)proto_get_f32(&q[PW_HARM_AMPLITUDE]);
-    in.harmonic[slot].phase = (real_t)proto_get_f32(&q[PW_HARM_PHASE]);
+    in.harmonic[slot].amplitude = proto_deg_to_rad(proto_get_f32(&q[PW_HARM_AMPLITUDE]));
+    in.harmonic[slot].phase = proto_deg_to_rad(proto_get_f32(&q[PW_HARM_PHASE]));
     return from_control(control_set_inputs(&in));
 }
 
@@ -385,7 +387,7 @@ static int h_set_ext_pitch(uint16_t seq, const uint8_t *q, size_t len)
     pitch_in_t in;
     control_get_inputs(&in);
     for (size_t k = 0; k < PITCH_N_BLADES; k++)
-        in.dtheta[k] = (real_t)proto_get_f32(&q[4 * k]);
+        in.dtheta[k] = proto_deg_to_rad(proto_get_f32(&q[4 * k]));
     return from_control(control_set_inputs(&in));
 }
 
@@ -542,9 +544,13 @@ static int h_trim_status(uint16_t seq, const uint8_t *q, size_t len)
     proto_put_u16(&p[PW_TRS_ITERATION], (uint16_t)st.iteration);
     proto_put_u32(&p[PW_TRS_REVS], st.revs);
     for (unsigned i = 0; i < TRIM_MAX_CONTROLS; i++) {
-        proto_put_f32(&p[PW_TRS_RESIDUAL + 4 * i], (float)st.residual[i]);
-        proto_put_f32(&p[PW_TRS_TOL + 4 * i], (float)st.tol[i]);
-        proto_put_f32(&p[PW_TRS_CONTROLS + 4 * i], (float)st.controls[i]);
+        /* flap trim's outputs 1, 2 are the tip-path-plane tilts beta_1c, beta_1s */
+        const int angle = st.mode == TRIM_MODE_FLAP && (i == 1 || i == 2);
+        proto_put_f32(&p[PW_TRS_RESIDUAL + 4 * i],
+                      angle ? proto_rad_to_deg(st.residual[i]) : (float)st.residual[i]);
+        proto_put_f32(&p[PW_TRS_TOL + 4 * i],
+                      angle ? proto_rad_to_deg(st.tol[i]) : (float)st.tol[i]);
+        proto_put_f32(&p[PW_TRS_CONTROLS + 4 * i], proto_rad_to_deg(st.controls[i]));
     }
     const size_t n = put_str(p, PW_TRS_MESSAGE, sizeof p, st.message);
     proto_send(PROTO_T_TRIM_STATUS_R, p, n);

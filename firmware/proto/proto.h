@@ -24,7 +24,7 @@
 #include "proto/proto_wire.h"
 #include "struct/sensors.h"
 
-#define PROTO_VERSION 1u
+#define PROTO_VERSION 2u /* 2: every angle on the wire in deg (1: requests in rad) */
 
 /* Frame types. Requests (host -> firmware) 0x10..0x2F; a request's data
  * reply has type request | 0x80; ACK and NAK answer the others; 0xC0..
@@ -180,7 +180,7 @@ int proto_link_config(int on, unsigned delay);
 int proto_link_on(void);
 unsigned proto_link_delay(void);
 uint32_t proto_link_step(void);
-int proto_link_command(uint32_t tag, const float dtheta[4]);
+int proto_link_command(uint32_t tag, const float dtheta[4]); /* deg, as on the wire */
 void proto_telem_reset(void); /* everything off (entering/leaving binary, IC) */
 void proto_telem_counters(proto_counters_t *c);
 void proto_telem_reset_counters(void);

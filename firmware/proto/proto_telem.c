@@ -20,6 +20,7 @@
 #include "control/limits.h"
 #include "core/barrier.h"
 #include "core/spsc.h"
+#include "proto/proto_units.h"
 #include "rotor/rotor.h"
 #include "trim/trim.h"
 
@@ -293,7 +294,7 @@ int proto_link_command(uint32_t tag, const float dtheta[4])
     pitch_in_t in;
     control_get_inputs(&in);
     for (int k = 0; k < ROTOR_N_BLADES; k++)
-        in.dtheta[k] = (real_t)dtheta[k];
+        in.dtheta[k] = proto_deg_to_rad(dtheta[k]);
     if (pitch_validate(&in) != 0)
         return PROTO_E_BAD_VALUE;
     const uint32_t a = tag + g_link_delay; /* the step it applies at */
@@ -403,7 +404,10 @@ static void send_snapshot(void)
     put_row(p, &len, g_snap.m_p);
     put_row(p, &len, w);
     put_row(p, &len, v);
-    put_row(p, &len, phi);
+    for (int e = 0; e < ROTOR_N_ELEM; e++) {
+        proto_put_f32(&p[len], proto_rad_to_deg(phi[e])); /* deg, as every angle on the wire */
+        len += 4;
+    }
     compiler_barrier();
     g_snap_state = SNAP_IDLE; /* one snapshot per request */
     g_snapshots++;

@@ -71,14 +71,14 @@ enum {
 
 /* --- requests --- */
 #define PW_SET_MODE_LEN 1     /* u8 mode */
-#define PW_SET_OPERATOR_LEN 5 /* u8 which (PW_OP_*), f32 value (SI: m/s, rad) */
+#define PW_SET_OPERATOR_LEN 5 /* u8 which (PW_OP_*), f32 value (m/s, or deg) */
 enum { PW_OP_V_TUNNEL, PW_OP_ALPHA_S, PW_OP_THETA_0, PW_OP_THETA_1C, PW_OP_THETA_1S, PW_OP_COUNT };
-#define PW_SET_HARMONIC_LEN 10 /* u8 slot, u8 order, f32 amplitude (rad), f32 phase (rad) */
+#define PW_SET_HARMONIC_LEN 10 /* u8 slot, u8 order, f32 amplitude (deg), f32 phase (deg) */
 #define PW_HARM_SLOT 0
 #define PW_HARM_ORDER 1
 #define PW_HARM_AMPLITUDE 2
 #define PW_HARM_PHASE 6
-#define PW_SET_EXT_PITCH_LEN 16 /* f32[4]: per blade, rad */
+#define PW_SET_EXT_PITCH_LEN 16 /* f32[4]: per blade, deg */
 #define PW_ID_LEN 1             /* PARAM_INFO, PARAM_GET, CATALOG: u8 first id */
 #define PW_PARAM_SET_LEN 5      /* u8 id, f32 value */
 #define PW_PARAM_SET_VALUE 1
@@ -89,7 +89,7 @@ enum { PW_OP_V_TUNNEL, PW_OP_ALPHA_S, PW_OP_THETA_0, PW_OP_THETA_1C, PW_OP_THETA
 #define PW_SNAPSHOT_LEN 3 /* u8 blade (1..4), u16 azimuth index */
 #define PW_SNAPSHOT_AZ 1
 #define PW_LOCKSTEP_LEN 2   /* u8 on, u8 delay (steps) */
-#define PW_PITCH_CMD_LEN 20 /* u32 tag (step), f32[4] per-blade pitch (rad) */
+#define PW_PITCH_CMD_LEN 20 /* u32 tag (step), f32[4] per-blade pitch (deg) */
 #define PW_PITCH_CMD_DTHETA 4
 
 /* --- TRIM: u8 what (PW_TRIM_*), f32 thrust N, f32 fx N (propulsive) --- */
@@ -101,8 +101,8 @@ enum { PW_TRIM_STOP = 0, PW_TRIM_MOMENT = 1, PW_TRIM_FLAP = 2, PW_TRIM_PROPULSIV
 
 /* --- TRIM_STATUS_R: u8 state, u8 mode, u8 paused, u8 n, u16 iteration,
  * u32 revolutions, then f32[4] each of residual, tolerance (Fz N; Mx, My
- * N m or beta_1c, beta_1s rad; X N) and controls (theta_0, theta_1c,
- * theta_1s, alpha_s rad), then the message text with its NUL --- */
+ * N m or beta_1c, beta_1s deg; X N) and controls (theta_0, theta_1c,
+ * theta_1s, alpha_s deg), then the message text with its NUL --- */
 #define PW_TRS_STATE 2
 #define PW_TRS_MODE 3
 #define PW_TRS_PAUSED 4
@@ -115,7 +115,8 @@ enum { PW_TRIM_STOP = 0, PW_TRIM_MOMENT = 1, PW_TRIM_FLAP = 2, PW_TRIM_PROPULSIV
 #define PW_TRS_MESSAGE 60
 
 /* --- INPUTS_R: operator f32[5] (PW_OP_* order), harmonics (u8 order,
- * f32 amplitude, f32 phase)[PITCH_MAX_HARMONICS], external f32[4] --- */
+ * f32 amplitude, f32 phase)[PITCH_MAX_HARMONICS], external f32[4]; m/s
+ * and deg --- */
 #define PW_INPUTS_OPERATOR 2
 #define PW_INPUTS_HARMONICS (PW_INPUTS_OPERATOR + 4 * PW_OP_COUNT)
 #define PW_INPUTS_HARMONIC_SIZE 9
@@ -150,7 +151,7 @@ enum { PW_TRIM_STOP = 0, PW_TRIM_MOMENT = 1, PW_TRIM_FLAP = 2, PW_TRIM_PROPULSIV
 
 /* --- SNAPSHOT_DATA: u32 step, u16 azimuth index, u8 blade, u8 elements,
  * u8 rows, then rows x elements f32 (r_e, v_i, Ma_x, Ma_z, f_z, f_y, M_p,
- * w, v, phi) --- */
+ * w, v, phi deg) --- */
 #define PW_SNAP_STEP 0
 #define PW_SNAP_AZ 4
 #define PW_SNAP_BLADE 6

@@ -144,11 +144,11 @@ static void test_documented_example(void **state)
     assert_memory_equal(wire, expect, sizeof expect);
     /* SET_OPERATOR collective 9 deg, seq 2 */
     uint8_t pl[5] = { 2 };
-    proto_put_f32(&pl[1], 0.15707963f);
+    proto_put_f32(&pl[1], 9.0f); /* deg on the wire (protocol 2) */
     uint8_t w2[32];
     const size_t n2 = proto_frame_build(PROTO_T_SET_OPERATOR, 2, pl, sizeof pl, w2);
-    const uint8_t expect2[] = { 0x03, 0x16, 0x02, 0x08, 0x02, 0x7c,
-                                0xd9, 0x20, 0x3e, 0x18, 0x8f, 0x00 };
+    const uint8_t expect2[] = { 0x03, 0x16, 0x02, 0x02, 0x02, 0x01,
+                                0x05, 0x10, 0x41, 0xb7, 0xf3, 0x00 };
     assert_int_equal(n2, sizeof expect2);
     assert_memory_equal(w2, expect2, sizeof expect2);
 }

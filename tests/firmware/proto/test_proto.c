@@ -20,6 +20,7 @@
 #include "bsp.h"
 #include "bsp_host.h"
 #include "proto/proto.h"
+#include "proto/proto_units.h"
 #include "rotor/rotor.h"
 #include "struct/sensors.h"
 #include "app/report.h"
@@ -257,12 +258,56 @@ static void set_op(uint8_t id, float v, uint8_t *buf)
     proto_put_f32(&buf[1], v);
 }
 
+/* The protocol's angle conversion (proto_units.h), checked over f32 deg
+ * values as a client sends them; no tolerance: every check is exact.
+ * - Reading back what was written changes nothing (what rotorctl's save ->
+ *   load -> save needs): deg -> rad -> deg -> rad gives the same rad, for
+ *   every f32 in [7, 8) and [14, 16) (mantissas above 1.79, where two f32
+ *   deg can share one f32 rad) and in [8, 14), and 2^20 spread over
+ *   -400..400.
+ * - Every multiple of 1/8 deg over -360..360 reads back exactly.
+ * - A rad that no f32 deg makes (scenario values, computed in rad) reads
+ *   as the rounded r * 180 / pi within one f32 unit. */
+static void test_angle_units(void **state)
+{
+    (void)state;
+    unsigned n_exact = 0, n = 0;
+    for (float x = 7.0f; x < 16.0f; x = nextafterf(x, 16.0f)) {
+        const real_t r = proto_deg_to_rad(x);
+        const float back = proto_rad_to_deg(r);
+        if (proto_deg_to_rad(back) != r)
+            fail_msg("%.9g deg -> %.9g rad -> %.9g deg: another rad", (double)x, (double)r,
+                     (double)back);
+        n_exact += back == x;
+        n++;
+    }
+    for (int i = -(1 << 19); i < (1 << 19); i++) {
+        const float x = (float)i * (400.0f / (float)(1 << 19));
+        const real_t r = proto_deg_to_rad(x);
+        assert_true(proto_deg_to_rad(proto_rad_to_deg(r)) == r);
+    }
+    for (int k = -2880; k <= 2880; k++) {
+        const float x = (float)k * 0.125f;
+        if (proto_rad_to_deg(proto_deg_to_rad(x)) != x)
+            fail_msg("%.9g deg reads back as %.9g", (double)x,
+                     (double)proto_rad_to_deg(proto_deg_to_rad(x)));
+    }
+    for (int k = -100; k <= 100; k++) {
+        const real_t r = (real_t)k * RC(0.0037) * RT_DEG * RC(3.0);
+        const double want = (double)r * 180.0 / M_PI;
+        const float got = proto_rad_to_deg(r);
+        assert_true(fabs((double)got - want) <= fabs(want) * 1.2e-7 + 1e-30);
+    }
+    print_message("angle units: %u of %u f32 deg in [7, 16) read back exactly, all the same rad\n",
+                  n_exact, n);
+    assert_true(proto_rad_to_deg(RC(0.0)) == 0.0f);
+}
+
 static void test_operator_inputs_and_bounds(void **state)
 {
     (void)state;
     pitch_in_t before, after;
     uint8_t b[5];
-    const float deg = 0.017453292f;
     rotor_get_inputs(&before);
     /* out of range, not finite, unknown id: rejected, nothing changes */
     const struct {
@@ -271,9 +316,9 @@ static void test_operator_inputs_and_bounds(void **state)
         int code;
     } bad[] = {
         { 0, -1.0f, PROTO_E_BAD_VALUE },        { 0, 101.0f, PROTO_E_BAD_VALUE },
-        { 1, 31.0f * deg, PROTO_E_BAD_VALUE },  { 2, 21.0f * deg, PROTO_E_BAD_VALUE },
-        { 2, -11.0f * deg, PROTO_E_BAD_VALUE }, { 3, 16.0f * deg, PROTO_E_BAD_VALUE },
-        { 4, -16.0f * deg, PROTO_E_BAD_VALUE }, { 2, NAN, PROTO_E_BAD_VALUE },
+        { 1, 31.0f, PROTO_E_BAD_VALUE },        { 2, 21.0f, PROTO_E_BAD_VALUE },
+        { 2, -11.0f, PROTO_E_BAD_VALUE },       { 3, 16.0f, PROTO_E_BAD_VALUE },
+        { 4, -16.0f, PROTO_E_BAD_VALUE },       { 2, NAN, PROTO_E_BAD_VALUE },
         { 0, INFINITY, PROTO_E_BAD_VALUE },     { 5, 1.0f, PROTO_E_UNKNOWN_ID },
     };
     const uint32_t v0 = stat(PW_ST_NAK(PROTO_E_BAD_VALUE)),
@@ -286,22 +331,23 @@ static void test_operator_inputs_and_bounds(void **state)
     }
     assert_int_equal(stat(PW_ST_NAK(PROTO_E_BAD_VALUE)), v0 + 9);
     assert_int_equal(stat(PW_ST_NAK(PROTO_E_UNKNOWN_ID)), i0 + 1);
-    /* in range: accepted (IC mode: pending until the first step) */
-    set_op(2, 9.0f * deg, b);
+    /* in range: accepted (IC mode: pending until the first step); deg on
+     * the wire, read back as sent */
+    set_op(2, 9.0f, b);
     expect_ack(request(PROTO_T_SET_OPERATOR, b, 5), PROTO_T_SET_OPERATOR);
     set_op(0, 30.0f, b);
     expect_ack(request(PROTO_T_SET_OPERATOR, b, 5), PROTO_T_SET_OPERATOR);
     const frame_t *f = request(PROTO_T_GET_INPUTS, NULL, 0);
     assert_int_equal(f->type, PROTO_T_INPUTS_R);
     assert_true(proto_get_f32(&f->p[2]) == 30.0f);
-    assert_true(proto_get_f32(&f->p[10]) == 9.0f * deg);
+    assert_true(proto_get_f32(&f->p[10]) == 9.0f);
     /* both writes reach the model once steps run */
     expect_ack(request(PROTO_T_SET_MODE, "\x01", 1), PROTO_T_SET_MODE);
     ticks(1);
     poll_frames();
     ticks(1);
     rotor_get_inputs(&after);
-    assert_true(after.target.theta_0 == (real_t)(9.0f * deg));
+    assert_true(fabs((double)after.target.theta_0 - 9.0 * M_PI / 180.0) < 1e-7); /* rad inside */
     assert_true(after.target.v_tunnel == (real_t)30.0f);
 }
 
@@ -309,7 +355,6 @@ static void test_harmonic_and_external_pitch_bounds(void **state)
 {
     (void)state;
     pitch_in_t before, after;
-    const float deg = 0.017453292f;
     uint8_t b[16];
     poll_frames();
     ticks(1);
@@ -319,9 +364,10 @@ static void test_harmonic_and_external_pitch_bounds(void **state)
         float amp, phase;
         int code;
     } bad[] = {
-        { 4, 3, 0.01f, 0.0f, PROTO_E_UNKNOWN_ID },     { 0, 9, 0.01f, 0.0f, PROTO_E_BAD_VALUE },
-        { 0, 3, 6.0f * deg, 0.0f, PROTO_E_BAD_VALUE }, { 0, 3, -0.01f, 0.0f, PROTO_E_BAD_VALUE },
-        { 0, 3, 0.01f, 7.0f, PROTO_E_BAD_VALUE },      { 1, 4, NAN, 0.0f, PROTO_E_BAD_VALUE },
+        { 4, 3, 0.5f, 0.0f, PROTO_E_UNKNOWN_ID },   { 0, 9, 0.5f, 0.0f, PROTO_E_BAD_VALUE },
+        { 0, 3, 6.0f, 0.0f, PROTO_E_BAD_VALUE },    { 0, 3, -0.01f, 0.0f, PROTO_E_BAD_VALUE },
+        { 0, 3, 0.5f, 361.0f, PROTO_E_BAD_VALUE },  { 1, 4, NAN, 0.0f, PROTO_E_BAD_VALUE },
+        { 0, 3, 0.5f, -361.0f, PROTO_E_BAD_VALUE },
     };
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
         b[0] = bad[i].slot;
@@ -334,28 +380,37 @@ static void test_harmonic_and_external_pitch_bounds(void **state)
     }
     b[0] = 1;
     b[1] = 4;
-    proto_put_f32(&b[2], 1.0f * deg);
-    proto_put_f32(&b[6], 0.5f);
+    proto_put_f32(&b[2], 1.0f);
+    proto_put_f32(&b[6], 300.0f); /* deg: within +-360 */
     expect_ack(request(PROTO_T_SET_HARMONIC, b, 10), PROTO_T_SET_HARMONIC);
     ticks(1);
     rotor_get_inputs(&after);
     assert_int_equal(after.harmonic[1].order, 4);
-    assert_true(after.harmonic[1].phase == (real_t)0.5f);
+    assert_true(fabs((double)after.harmonic[1].amplitude - M_PI / 180.0) < 1e-8);
+    assert_true(fabs((double)after.harmonic[1].phase - 300.0 * M_PI / 180.0) < 1e-6);
+    const frame_t *f = request(PROTO_T_GET_INPUTS, NULL, 0);
+    assert_int_equal(f->type, PROTO_T_INPUTS_R);
+    assert_true(proto_get_f32(&f->p[PW_INPUTS_HARMONICS + PW_INPUTS_HARMONIC_SIZE + 1]) == 1.0f);
+    assert_true(proto_get_f32(&f->p[PW_INPUTS_HARMONICS + PW_INPUTS_HARMONIC_SIZE + 5]) ==
+                300.0f);
     /* external pitch */
     rotor_get_inputs(&before);
     for (int k = 0; k < 4; k++)
         proto_put_f32(&b[4 * k], 0.0f);
-    proto_put_f32(&b[8], 6.0f * deg);
+    proto_put_f32(&b[8], 6.0f);
     expect_nak(request(PROTO_T_SET_EXT_PITCH, b, 16), PROTO_T_SET_EXT_PITCH, PROTO_E_BAD_VALUE);
     proto_put_f32(&b[8], NAN);
     expect_nak(request(PROTO_T_SET_EXT_PITCH, b, 16), PROTO_T_SET_EXT_PITCH, PROTO_E_BAD_VALUE);
     rotor_get_inputs(&after);
     assert_memory_equal(&before, &after, sizeof before);
-    proto_put_f32(&b[8], -1.0f * deg);
+    proto_put_f32(&b[8], -1.0f);
     expect_ack(request(PROTO_T_SET_EXT_PITCH, b, 16), PROTO_T_SET_EXT_PITCH);
     ticks(1);
     rotor_get_inputs(&after);
-    assert_true(after.dtheta[2] == (real_t)(-1.0f * deg));
+    assert_true(fabs((double)after.dtheta[2] + M_PI / 180.0) < 1e-8);
+    f = request(PROTO_T_GET_INPUTS, NULL, 0);
+    assert_true(proto_get_f32(&f->p[PW_INPUTS_HARMONICS + 4 * PW_INPUTS_HARMONIC_SIZE + 8]) ==
+                -1.0f);
     /* back to zero for the tests after this one */
     proto_put_f32(&b[8], 0.0f);
     expect_ack(request(PROTO_T_SET_EXT_PITCH, b, 16), PROTO_T_SET_EXT_PITCH);
@@ -609,6 +664,22 @@ static void test_snapshot(void **state)
          * close to the tip deflection (shapes are unit at the tip) */
         const float w8 = proto_get_f32(&f->p[9 + 7 * 36 + 32]);
         assert_true(fabs((double)w8) <= fabs((double)r->tip_flap[1]) * 1.2 + 1e-3);
+        /* row 9, the elastic torsion, in deg: the torsion modes' sum at each
+         * control point, summed here in double and converted with 180/pi.
+         * Tolerance: the firmware sums in f32 (19 terms, each rounded to
+         * 2^-24 relative) and converts once, so 3e-6 of the sum of the
+         * terms' magnitudes covers it, with a factor 2 to spare at most;
+         * rad on the wire would be off by a factor 57. */
+        for (int e = 0; e < 9; e++) {
+            double phi = 0.0, mag = 0.0;
+            for (int m = MODAL_FIRST_TORSION; m < ROTOR_N_MODES; m++) {
+                const double t = (double)r->x_eval[1][m].q * (double)bl->modes[m].shape[e];
+                phi += t;
+                mag += fabs(t);
+            }
+            const double got_deg = (double)proto_get_f32(&f->p[9 + 9 * 36 + 4 * e]);
+            assert_true(fabs(got_deg - phi * 180.0 / M_PI) <= 3e-6 * mag * 180.0 / M_PI + 1e-12);
+        }
     }
     assert_true(got);
     /* one per request */
@@ -631,7 +702,6 @@ static void test_lockstep_fixed_delay_and_late_rule(void **state)
 {
     (void)state;
     uint8_t b[20];
-    const float deg = 0.017453292f;
     pitch_cmd(1, 0.0f, b);
     expect_nak(request(PROTO_T_PITCH_CMD, b, 20), PROTO_T_PITCH_CMD, PROTO_E_WRONG_MODE);
     expect_nak(request(PROTO_T_LOCKSTEP, "\x01\x00", 2), PROTO_T_LOCKSTEP, PROTO_E_BAD_VALUE);
@@ -654,7 +724,7 @@ static void test_lockstep_fixed_delay_and_late_rule(void **state)
     const uint32_t k = proto_get_u32(g_f[0].p);
     assert_int_equal(k, rotor_sensors()->step);
     /* the answer to step k applies at step k + 3 */
-    pitch_cmd(k, 1.5f * deg, b);
+    pitch_cmd(k, 1.5f, b); /* deg */
     uint8_t w[64];
     size_t n = proto_frame_build(PROTO_T_PITCH_CMD, g_seq++, b, 20, w);
     send_raw(w, n);
@@ -669,22 +739,22 @@ static void test_lockstep_fixed_delay_and_late_rule(void **state)
         if (s < k + 3)
             assert_true(in.dtheta[0] == 0.0f);
         else
-            assert_true(in.dtheta[0] == (real_t)(1.5f * deg));
+            assert_true(in.dtheta[0] == proto_deg_to_rad(1.5f));
     }
     poll_frames();
     /* a command for a step already run: NAK LATE, counted, not applied */
     const uint32_t now = rotor_sensors()->step;
-    pitch_cmd(now - 3, 2.0f * deg, b);
+    pitch_cmd(now - 3, 2.0f, b);
     expect_nak(request(PROTO_T_PITCH_CMD, b, 20), PROTO_T_PITCH_CMD, PROTO_E_LATE);
     /* too far ahead for the slot ring, or out of range */
     pitch_cmd(now + PROTO_LINK_SLOTS, 0.0f, b);
     expect_nak(request(PROTO_T_PITCH_CMD, b, 20), PROTO_T_PITCH_CMD, PROTO_E_BAD_VALUE);
-    pitch_cmd(now, 6.0f * deg, b);
+    pitch_cmd(now, 6.0f, b);
     expect_nak(request(PROTO_T_PITCH_CMD, b, 20), PROTO_T_PITCH_CMD, PROTO_E_BAD_VALUE);
     /* steps without a command hold the last value and are counted */
     ticks(5);
     rotor_get_inputs(&in);
-    assert_true(in.dtheta[0] == (real_t)(1.5f * deg));
+    assert_true(fabs((double)in.dtheta[0] - 1.5 * M_PI / 180.0) < 1e-8);
     assert_int_equal(stat(PW_ST_LINK_APPLIED), applied0 + 1);
     assert_int_equal(stat(PW_ST_LINK_LATE), late0 + 1);
     assert_int_equal(stat(PW_ST_LINK_MISSING), missing0 + 1 + 2 + 5); /* k, k+1, k+2, then 5 */
@@ -705,7 +775,6 @@ static void test_lockstep_fixed_delay_and_late_rule(void **state)
 static void run_lockstep(float *out, int steps)
 {
     uint8_t b[20];
-    const float deg = 0.017453292f;
     expect_ack(request(PROTO_T_SET_MODE, "\x00", 1), PROTO_T_SET_MODE);
     const uint8_t sel[3] = { 0, 36, 18 }; /* step, fz, m_flap1 */
     telem_config(PROTO_FMT_F32, 1, 3, sel, PROTO_E_OK);
@@ -720,8 +789,8 @@ static void run_lockstep(float *out, int steps)
         out[2 * i] = proto_get_f32(&g_f[0].p[12]);
         out[2 * i + 1] = proto_get_f32(&g_f[0].p[16]);
         /* a simple controller: pitch from the last flap moment */
-        const float cmd = -0.002f * deg * out[2 * i + 1];
-        pitch_cmd(k, cmd > 4.0f * deg ? 4.0f * deg : cmd < -4.0f * deg ? -4.0f * deg : cmd, b);
+        const float cmd = -0.002f * out[2 * i + 1]; /* deg */
+        pitch_cmd(k, cmd > 4.0f ? 4.0f : cmd < -4.0f ? -4.0f : cmd, b);
         uint8_t w[64];
         const size_t n = proto_frame_build(PROTO_T_PITCH_CMD, g_seq++, b, 20, w);
         send_raw(w, n);
@@ -881,6 +950,7 @@ int main(void)
         cmocka_unit_test(test_enter_binary_and_hello),
         cmocka_unit_test(test_catalog_lists_every_channel),
         cmocka_unit_test(test_malformed_frames_rejected_and_counted),
+        cmocka_unit_test(test_angle_units),
         cmocka_unit_test(test_operator_inputs_and_bounds),
         cmocka_unit_test(test_harmonic_and_external_pitch_bounds),
         cmocka_unit_test(test_modes),
