@@ -42,7 +42,7 @@ def frame(t, seq, p=b""):
 
 
 f32 = lambda *v: struct.pack("<%df" % len(v), *v)
-DEG = 0.017453292
+# every angle in deg (protocol 2)
 REQ = {
     "hello": (0x10, b""),
     "text": (0x11, b""),
@@ -52,11 +52,11 @@ REQ = {
     "mode_op": (0x14, b"\x01"),
     "mode_hold": (0x14, b"\x02"),
     "inputs": (0x15, b""),
-    "op_coll": (0x16, b"\x02" + f32(9 * DEG)),
+    "op_coll": (0x16, b"\x02" + f32(9.0)),
     "op_speed": (0x16, b"\x00" + f32(40.0)),
     "op_bad": (0x16, b"\x01" + f32(1e9)),
-    "harm": (0x17, b"\x00\x04" + f32(1 * DEG, 0.3)),
-    "ext": (0x18, f32(0.01, -0.01, 0.0, 0.02)),
+    "harm": (0x17, b"\x00\x04" + f32(1.0, 17.0)),
+    "ext": (0x18, f32(0.5, -0.5, 0.0, 1.0)),
     "pinfo": (0x19, b"\x00"),
     "pget": (0x1A, b"\x03"),
     "pset_zeta": (0x1B, b"\x03" + f32(0.01)),
@@ -71,7 +71,7 @@ REQ = {
     "snap": (0x1E, b"\x02" + struct.pack("<H", 10)),
     "lock_on": (0x1F, b"\x01\x02"),
     "lock_off": (0x1F, b"\x00\x02"),
-    "pitch_cmd": (0x20, struct.pack("<I", 3) + f32(0.01, 0.0, 0.0, -0.01)),
+    "pitch_cmd": (0x20, struct.pack("<I", 3) + f32(0.5, 0.0, 0.0, -0.5)),
 }
 
 

@@ -2,9 +2,14 @@
  * (tools/opcfg/opcfg.c) against the function that enforces them in the
  * firmware, pitch_validate() (firmware/pitch/pitch.c), which has no header
  * constants to share. Each limit, converted as a client sends it
- * ((float)(value * to_si)), must be accepted, and the next single-precision
- * value beyond it refused: the two agree to the last bit of the f32 the
- * protocol carries. No tolerance to choose: the comparison is exact. */
+ * ((float)(value * to_si): deg for an angle) and as the firmware takes it
+ * (proto_deg_to_rad(), firmware/proto/proto_units.h), must be accepted, and
+ * the next value beyond it refused: the next f32 for a speed, the first f32
+ * deg beyond it that the firmware takes as another rad for an angle (f32
+ * deg are finer than f32 rad where the mantissa is above 1.79, e.g. 15 deg:
+ * the f32 just above 15 deg is 15 deg in rad, and accepted). The two agree
+ * to the last bit the protocol can carry. No tolerance to choose: the
+ * comparison is exact. */
 #include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
@@ -14,6 +19,7 @@
 #include <cmocka.h>
 
 #include "opcfg/opcfg.h"
+#include "proto/proto_units.h"
 
 static pitch_in_t neutral(void)
 {
@@ -32,22 +38,30 @@ static real_t *field(pitch_in_t *in, unsigned k)
     return f[k];
 }
 
-static int valid_with(real_t *(*at)(pitch_in_t *, unsigned), unsigned k, float v)
+/* the model's value of wire value v: rad from deg for an angle */
+static real_t model_value(float v, int angle)
+{
+    return angle ? proto_deg_to_rad(v) : (real_t)v;
+}
+
+static int valid_with(real_t *(*at)(pitch_in_t *, unsigned), unsigned k, float v, int angle)
 {
     pitch_in_t in = neutral();
-    *at(&in, k) = (real_t)v;
+    *at(&in, k) = model_value(v, angle);
     return pitch_validate(&in) == 0;
 }
 
-/* the limit accepted, the next f32 outwards refused */
+/* the limit accepted, the next wire value outwards with another model value refused */
 static void check_limit(real_t *(*at)(pitch_in_t *, unsigned), unsigned k, double limit,
-                        double to_si, float outwards, const char *what)
+                        double to_si, int angle, float outwards, const char *what)
 {
     const float x = (float)(limit * to_si);
-    if (!valid_with(at, k, x))
+    if (!valid_with(at, k, x, angle))
         fail_msg("%s: %g (f32 %.9g) refused by pitch_validate", what, limit, (double)x);
-    const float beyond = nextafterf(x, outwards);
-    if (valid_with(at, k, beyond))
+    float beyond = nextafterf(x, outwards);
+    while (model_value(beyond, angle) == model_value(x, angle))
+        beyond = nextafterf(beyond, outwards);
+    if (valid_with(at, k, beyond, angle))
         fail_msg("%s: the f32 beyond %g (%.9g) accepted by pitch_validate", what, limit,
                  (double)beyond);
 }
@@ -57,8 +71,10 @@ static void test_operator_limits(void **state)
     (void)state;
     for (unsigned k = 0; k < OPCFG_IN_COUNT; k++) {
         const opcfg_input_info_t *in = &opcfg_inputs[k];
-        check_limit(field, k, in->min, in->to_si, -INFINITY, in->key);
-        check_limit(field, k, in->max, in->to_si, INFINITY, in->key);
+        const int angle = k != OPCFG_IN_TUNNEL; /* m/s, or deg */
+        assert_true(in->to_si == 1.0); /* the file's units are the wire's */
+        check_limit(field, k, in->min, in->to_si, angle, -INFINITY, in->key);
+        check_limit(field, k, in->max, in->to_si, angle, INFINITY, in->key);
     }
 }
 
@@ -78,10 +94,10 @@ static void test_harmonic_limits(void **state)
 {
     (void)state;
     for (unsigned s = 0; s < OPCFG_N_HARMONICS; s++) {
-        check_limit(amp, s, 0.0, OPCFG_DEG, -INFINITY, "harmonic amplitude");
-        check_limit(amp, s, opcfg_harm_amp_max_deg, OPCFG_DEG, INFINITY, "harmonic amplitude");
-        check_limit(phase, s, -opcfg_harm_phase_max_deg, OPCFG_DEG, -INFINITY, "harmonic phase");
-        check_limit(phase, s, opcfg_harm_phase_max_deg, OPCFG_DEG, INFINITY, "harmonic phase");
+        check_limit(amp, s, 0.0, 1.0, 1, -INFINITY, "harmonic amplitude");
+        check_limit(amp, s, opcfg_harm_amp_max_deg, 1.0, 1, INFINITY, "harmonic amplitude");
+        check_limit(phase, s, -opcfg_harm_phase_max_deg, 1.0, 1, -INFINITY, "harmonic phase");
+        check_limit(phase, s, opcfg_harm_phase_max_deg, 1.0, 1, INFINITY, "harmonic phase");
         pitch_in_t in = neutral();
         in.harmonic[s].order = PITCH_MAX_ORDER;
         assert_int_equal(pitch_validate(&in), 0);

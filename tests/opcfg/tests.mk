@@ -4,6 +4,7 @@
 # the host build of the firmware (ASan + UBSan).
 OPCFG_TESTS := $(TEST_DIR)/opcfg/test_opcfg $(TEST_DIR)/opcfg/test_opcfg_limits
 $(OPCFG_TESTS): $(TEST_DIR)/opcfg/%: tests/opcfg/%.c tools/opcfg/opcfg.c tools/opcfg/opcfg.h \
+                firmware/proto/proto_units.h \
                 $(HOST_LIB) $(HOST_BSP_LIB)
 	@mkdir -p $(dir $@)
 	$(HOST_CC) $(HOST_CFLAGS) -Itools $< tools/opcfg/opcfg.c $(HOST_LIB) $(HOST_BSP_LIB) \

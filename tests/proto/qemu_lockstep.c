@@ -123,7 +123,7 @@ int main(int argc, char **argv)
             fprintf(out, "%02x", f->p[i]);
         fputc('\n', out);
         /* the controller: a deterministic function of this frame only -
-         * a small per-blade pitch against each blade's flap moment */
+         * a small per-blade pitch (deg) against each blade's flap moment */
         got++;
         if (k % (uint32_t)every != 0)
             continue;
@@ -131,8 +131,8 @@ int main(int argc, char **argv)
         proto_put_u32(c, k); /* tag: the step it answers */
         for (int b = 0; b < 4; b++) {
             const float m = proto_get_f32(&f->p[PW_TEL_VALUES + 4 * (SEL_M_FLAP1 + b)]);
-            float d = -2e-5f * (m - 100.0f);
-            d = d > 0.05f ? 0.05f : d < -0.05f ? -0.05f : d;
+            float d = -1.15e-3f * (m - 100.0f); /* deg per N m */
+            d = d > 2.9f ? 2.9f : d < -2.9f ? -2.9f : d;
             proto_put_f32(&c[PW_PITCH_CMD_DTHETA + 4 * b], d);
         }
         g_tag_of_seq[link_send(PROTO_T_PITCH_CMD, c, sizeof c)] = k;

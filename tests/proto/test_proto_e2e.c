@@ -107,15 +107,15 @@ static void test_collective_and_telemetry(void **state)
     const int ch[3] = { g_ch_step, g_ch_thrust, g_ch_pitch1 };
     telem_config(10, 3, ch);
     /* collective to 10 deg (scenario b trims at less); SET_OPERATOR has
-     * PARAM_SET's layout (u8 which, f32 value) */
+     * PARAM_SET's layout (u8 which, f32 value: deg for an angle), and the
+     * value reads back as sent */
     uint8_t op[PW_SET_OPERATOR_LEN] = { PW_OP_THETA_0 };
-    proto_put_f32(&op[PW_PARAM_SET_VALUE], 10.0f * 0.017453292f);
+    proto_put_f32(&op[PW_PARAM_SET_VALUE], 10.0f);
     const link_frame_t *f = link_request(PROTO_T_SET_OPERATOR, op, sizeof op);
     assert_int_equal(f->type, PROTO_T_ACK);
     f = link_request(PROTO_T_GET_INPUTS, NULL, 0);
     assert_int_equal(f->type, PROTO_T_INPUTS_R);
-    assert_true(fabsf(proto_get_f32(&f->p[PW_INPUTS_OPERATOR + 4 * PW_OP_THETA_0]) -
-                      10.0f * 0.017453292f) < 1e-7f);
+    assert_true(proto_get_f32(&f->p[PW_INPUTS_OPERATOR + 4 * PW_OP_THETA_0]) == 10.0f);
     /* 60 telemetry frames after the collective was set: steps 10 apart,
      * thrust rising as the collective slews up (rate-limited at 50 deg/s) */
     link_drop_pending();
@@ -183,7 +183,7 @@ static void test_lockstep(void **state)
         uint8_t c[PW_PITCH_CMD_LEN];
         proto_put_u32(c, proto_get_u32(&t->p[PW_TEL_STEP])); /* tag: the frame's step */
         for (int k = 0; k < 4; k++)
-            proto_put_f32(&c[PW_PITCH_CMD_DTHETA + 4 * k], 0.002f * (float)(got % 5));
+            proto_put_f32(&c[PW_PITCH_CMD_DTHETA + 4 * k], 0.1f * (float)(got % 5)); /* deg */
         (void)link_send(PROTO_T_PITCH_CMD, c, sizeof c);
         got++;
     }

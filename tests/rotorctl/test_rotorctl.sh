@@ -24,8 +24,8 @@ log $T/log.csv 120
 EOS
 out=$("$RC" --spawn "${SIM[@]}" -- "$T/ok.rc" 2>/dev/null) || { echo "$out"; fail "rotorctl failed"; }
 echo "$out"
-# pitch1 in the catalog's angle unit, whichever it is (rad, or deg)
-head -1 "$T/log.csv" | grep -Eqx 'step,thrust_N,pitch1_(rad|deg),fz_4c_N' || fail "bad header: $(head -1 "$T/log.csv")"
+# pitch1 in the catalog's angle unit, deg
+head -1 "$T/log.csv" | grep -Eqx 'step,thrust_N,pitch1_deg,fz_4c_N' || fail "bad header: $(head -1 "$T/log.csv")"
 [ "$(wc -l < "$T/log.csv")" -eq 121 ] || fail "wrong row count"
 awk -F, 'NR>2 && $1 != p+1 {bad=1} NR>1 {p=$1} END {exit bad}' "$T/log.csv" || fail "steps not consecutive"
 echo "$out" | grep -q "^log $T/log.csv: 120/120 rows, steps [0-9]*\.\.[0-9]*$" || fail "no log summary"
@@ -153,7 +153,7 @@ for s in "step_rate=1050 Hz" "timebase=[0-9]* Hz" "period=[0-9]* ns" "step_mean=
          "telem_dropped=[0-9]* records" "rx_bad_crc=[0-9]* frames" "mode=operate"; do
   echo "$out" | grep -q "^stats:.* $s" || fail "stats without '$s'"
 done
-[ "$(head -1 "$T/snap.csv")" = "r_e_m,v_i_m_s,ma_x,ma_z,f_z_N_m,f_y_N_m,m_p_Nm_m,w_m,v_m,phi_rad" ] || fail "bad snapshot header: $(head -1 "$T/snap.csv")"
+[ "$(head -1 "$T/snap.csv")" = "r_e_m,v_i_m_s,ma_x,ma_z,f_z_N_m,f_y_N_m,m_p_Nm_m,w_m,v_m,phi_deg" ] || fail "bad snapshot header: $(head -1 "$T/snap.csv")"
 [ "$(wc -l < "$T/snap.csv")" -eq 10 ] || fail "snapshot: not 9 control points"
 # radii increase root to tip, from the cut-out (0.44 m) to R (2 m)
 awk -F, 'NR>1 {if ($1 <= p || $1 < 0.44 || $1 > 2.0) bad=1; p=$1} END {exit bad}' "$T/snap.csv" || fail "snapshot radii wrong"
@@ -174,6 +174,10 @@ echo "$out"
 echo "$out" | grep -q "^trim: running, moments trim" || fail "trim not running"
 echo "$out" | grep -q "^trim: off, moments trim" || fail "trim not stopped"
 echo "$out" | grep -q "^trim: residual .* N (tol .* N) .* N m (tol" || fail "trim residuals without units"
+# the commanded collective as TRIM_STATUS_R carries it (deg): hover near 3652 N
+# needs a few deg (rad would print as a few hundredths)
+echo "$out" | awk '/^trim: controls theta_0/ {v = $4 + 0; ok = v > 1 && v < 20} END {exit !ok}' ||
+  fail "trim controls not in deg"
 printf 'trim thrust=nine\n' > "$T/badtrim.rc"
 if out=$("$RC" --spawn "${SIM[@]}" -- "$T/badtrim.rc" 2>/dev/null); then
   echo "$out"; fail "malformed trim not refused"

@@ -118,6 +118,7 @@ static int solve6(double a[NC][NC], double b[NC])
 }
 
 /* --- pitch of the swashplate inputs -------------------------------------- */
+/* th in rad; out in deg, as PITCH_CMD carries it */
 static void blade_pitch(const double th[NC], double psi, float out[NB])
 {
     const double c4 = cos(4 * psi), s4 = sin(4 * psi);
@@ -126,7 +127,7 @@ static void blade_pitch(const double th[NC], double psi, float out[NB])
     const double ts = th[4] * c4 + th[5] * s4;
     for (int b = 0; b < NB; b++) {
         const double pb = psi + b * (M_PI / 2);
-        out[b] = (float)(t0 + tc * cos(pb) + ts * sin(pb));
+        out[b] = (float)((t0 + tc * cos(pb) + ts * sin(pb)) / DEG);
     }
 }
 

@@ -13,10 +13,10 @@
  * checked against it by tests/opcfg/test_opcfg_limits.c. */
 const opcfg_input_info_t opcfg_inputs[OPCFG_IN_COUNT] = {
     [OPCFG_IN_TUNNEL] = { "tunnel", "m/s", 0.0, 100.0, 1.0 },
-    [OPCFG_IN_SHAFT] = { "shaft", "deg", -30.0, 30.0, OPCFG_DEG },
-    [OPCFG_IN_COLLECTIVE] = { "collective", "deg", -10.0, 20.0, OPCFG_DEG },
-    [OPCFG_IN_CYCLIC_C] = { "cyclic_c", "deg", -15.0, 15.0, OPCFG_DEG },
-    [OPCFG_IN_CYCLIC_S] = { "cyclic_s", "deg", -15.0, 15.0, OPCFG_DEG },
+    [OPCFG_IN_SHAFT] = { "shaft", "deg", -30.0, 30.0, 1.0 },
+    [OPCFG_IN_COLLECTIVE] = { "collective", "deg", -10.0, 20.0, 1.0 },
+    [OPCFG_IN_CYCLIC_C] = { "cyclic_c", "deg", -15.0, 15.0, 1.0 },
+    [OPCFG_IN_CYCLIC_S] = { "cyclic_s", "deg", -15.0, 15.0, 1.0 },
 };
 const double opcfg_harm_amp_max_deg = 5.0, opcfg_harm_phase_max_deg = 360.0;
 
@@ -506,8 +506,8 @@ int opcfg_write(FILE *f, const opcfg_table_t *t, const opcfg_t *cfg, const char 
         const opcfg_harmonic_t *h = &cfg->harmonic[s];
         if (!h->set)
             continue;
-        opcfg_format_number(num[2], sizeof num[2], h->amp, OPCFG_DEG);
-        opcfg_format_number(num[3], sizeof num[3], h->phase, OPCFG_DEG);
+        opcfg_format_number(num[2], sizeof num[2], h->amp, 1.0); /* deg on the wire too */
+        opcfg_format_number(num[3], sizeof num[3], h->phase, 1.0);
         snprintf(text, sizeof text, "%s %u %u %s %s", HARMONIC_KEY, s, h->order, num[2], num[3]);
         if (put_line(f, text, "slot, order, amplitude deg, phase deg") != 0)
             rc = -1;

@@ -23,8 +23,10 @@
  * then, for each table entry with cfg.param[i].set, control_param_set(i,
  * (float)cfg.param[i].v) in table order (every IC-time write re-runs the IC
  * from the scenario's initial inputs), and after that the inputs:
- * cfg.input[k].v * opcfg_inputs[k].to_si into the pitch_operator_t field of
- * the same order, cfg.harmonic[s] (degrees) into harmonic slot s.
+ * cfg.input[k].v * opcfg_inputs[k].to_si is the protocol's value (m/s, deg:
+ * SET_OPERATOR); the model's pitch_operator_t field of the same order takes
+ * the angles in rad (* OPCFG_DEG), as harmonic slot s takes cfg.harmonic[s]
+ * (degrees in the file and on the wire).
  *
  * The operator-input limits below are pitch_validate()'s
  * (firmware/pitch/pitch.c), which has no header constants for them: this is
@@ -87,14 +89,14 @@ typedef enum {
 typedef struct {
     const char *key, *unit; /* the file's key and unit */
     double min, max;        /* in unit */
-    double to_si;           /* unit -> the protocol's (m/s, rad) */
+    double to_si;           /* unit -> the protocol's (m/s, deg): 1 for every input */
 } opcfg_input_info_t;
 extern const opcfg_input_info_t opcfg_inputs[OPCFG_IN_COUNT];
 
 /* Harmonic input limits: slot 0..OPCFG_N_HARMONICS-1, order 0..PITCH_MAX_ORDER
  * (0: slot off), amplitude and phase in degrees. */
 extern const double opcfg_harm_amp_max_deg, opcfg_harm_phase_max_deg;
-#define OPCFG_DEG 0.017453292519943295 /* rad per degree */
+#define OPCFG_DEG 0.017453292519943295 /* rad per degree (the model's unit, not the wire's) */
 
 /* --- a configuration -------------------------------------------------- */
 typedef struct {

@@ -87,8 +87,8 @@ int rc_cmd_save(int argc, char **argv)
         opcfg_harmonic_t *h = &cfg.harmonic[s];
         h->set = 1;
         h->order = in.order[s];
-        h->amp = (double)in.amp[s] / OPCFG_DEG;
-        h->phase = (double)in.phase[s] / OPCFG_DEG;
+        h->amp = (double)in.amp[s]; /* deg, in the file as on the wire */
+        h->phase = (double)in.phase[s];
     }
     char comment[160], err[OPCFG_ERR_LEN];
     snprintf(comment, sizeof comment,
@@ -196,7 +196,7 @@ int rc_cmd_load(int argc, char **argv)
         if (!h->set)
             continue;
         sent(&o,
-             set_harmonic(s, h->order, (float)(h->amp * OPCFG_DEG), (float)(h->phase * OPCFG_DEG)),
+             set_harmonic(s, h->order, (float)h->amp, (float)h->phase),
              "harmonic", h->line);
         n_harm++;
     }

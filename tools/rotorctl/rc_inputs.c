@@ -54,8 +54,8 @@ int rc_cmd_harmonic(int argc, char **argv)
     if (opcfg_harmonic_value(four, &slot, &h, why, sizeof why) != 0)
         return rc_refuse_why(why);
     uint8_t p[PW_SET_HARMONIC_LEN] = { (uint8_t)slot, (uint8_t)h.order };
-    proto_put_f32(&p[PW_HARM_AMPLITUDE], (float)(h.amp * OPCFG_DEG));
-    proto_put_f32(&p[PW_HARM_PHASE], (float)(h.phase * OPCFG_DEG));
+    proto_put_f32(&p[PW_HARM_AMPLITUDE], (float)h.amp); /* deg, as the protocol takes them */
+    proto_put_f32(&p[PW_HARM_PHASE], (float)h.phase);
     return rc_reply("harmonic", link_request(PROTO_T_SET_HARMONIC, p, sizeof p));
 }
 
@@ -77,7 +77,7 @@ static int trim_status(void)
     static const char *const state[] = { "off", "running", "converged", "failed" };
     static const char *const mode[] = { "moments", "flap", "propulsive" };
     static const char *const tol_unit[2][4] = { { "N", "N m", "N m", "N" },
-                                                { "N", "rad", "rad", "N" } };
+                                                { "N", "deg", "deg", "N" } };
     const unsigned s = f->p[PW_TRS_STATE], m = f->p[PW_TRS_MODE], k = f->p[PW_TRS_N];
     printf("trim: %s, %s trim, iteration %u, %u revolutions%s\n", s < 4 ? state[s] : "?",
            m < 3 ? mode[m] : "?", (unsigned)proto_get_u16(&f->p[PW_TRS_ITERATION]),
@@ -90,10 +90,10 @@ static int trim_status(void)
     }
     printf("\ntrim: controls theta_0 %.4f deg, theta_1c %.4f deg, theta_1s %.4f deg, "
            "alpha_s %.4f deg\n",
-           proto_get_f32(&f->p[PW_TRS_CONTROLS]) / OPCFG_DEG,
-           proto_get_f32(&f->p[PW_TRS_CONTROLS + 4]) / OPCFG_DEG,
-           proto_get_f32(&f->p[PW_TRS_CONTROLS + 8]) / OPCFG_DEG,
-           proto_get_f32(&f->p[PW_TRS_CONTROLS + 12]) / OPCFG_DEG);
+           (double)proto_get_f32(&f->p[PW_TRS_CONTROLS]),
+           (double)proto_get_f32(&f->p[PW_TRS_CONTROLS + 4]),
+           (double)proto_get_f32(&f->p[PW_TRS_CONTROLS + 8]),
+           (double)proto_get_f32(&f->p[PW_TRS_CONTROLS + 12]));
     printf("trim: %s\n", (const char *)&f->p[PW_TRS_MESSAGE]);
     return 0;
 }

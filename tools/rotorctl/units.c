@@ -10,7 +10,7 @@
 const char *const units_snap_name[UNITS_SNAP_ROWS] = { "r_e", "v_i", "ma_x", "ma_z", "f_z",
                                                        "f_y", "m_p", "w",    "v",    "phi" };
 const char *const units_snap_unit[UNITS_SNAP_ROWS] = { "m",   "m/s",   "1", "1", "N/m",
-                                                       "N/m", "N m/m", "m", "m", "rad" };
+                                                       "N/m", "N m/m", "m", "m", "deg" };
 
 /* The protocol's channels after the sensor record (proto/proto.h); a NULL
  * unit is the firmware's timebase unit. */
