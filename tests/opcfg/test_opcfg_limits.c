@@ -72,7 +72,7 @@ static void test_operator_limits(void **state)
     for (unsigned k = 0; k < OPCFG_IN_COUNT; k++) {
         const opcfg_input_info_t *in = &opcfg_inputs[k];
         const int angle = k != OPCFG_IN_TUNNEL; /* m/s, or deg */
-        assert_true(in->to_si == 1.0); /* the file's units are the wire's */
+        assert_true(in->to_si == 1.0);          /* the file's units are the wire's */
         check_limit(field, k, in->min, in->to_si, angle, -INFINITY, in->key);
         check_limit(field, k, in->max, in->to_si, angle, INFINITY, in->key);
     }

@@ -195,9 +195,7 @@ int rc_cmd_load(int argc, char **argv)
         const opcfg_harmonic_t *h = &cfg.harmonic[s];
         if (!h->set)
             continue;
-        sent(&o,
-             set_harmonic(s, h->order, (float)h->amp, (float)h->phase),
-             "harmonic", h->line);
+        sent(&o, set_harmonic(s, h->order, (float)h->amp, (float)h->phase), "harmonic", h->line);
         n_harm++;
     }
     if (o.refused) {

@@ -315,11 +315,11 @@ static void test_operator_inputs_and_bounds(void **state)
         float v;
         int code;
     } bad[] = {
-        { 0, -1.0f, PROTO_E_BAD_VALUE },        { 0, 101.0f, PROTO_E_BAD_VALUE },
-        { 1, 31.0f, PROTO_E_BAD_VALUE },        { 2, 21.0f, PROTO_E_BAD_VALUE },
-        { 2, -11.0f, PROTO_E_BAD_VALUE },       { 3, 16.0f, PROTO_E_BAD_VALUE },
-        { 4, -16.0f, PROTO_E_BAD_VALUE },       { 2, NAN, PROTO_E_BAD_VALUE },
-        { 0, INFINITY, PROTO_E_BAD_VALUE },     { 5, 1.0f, PROTO_E_UNKNOWN_ID },
+        { 0, -1.0f, PROTO_E_BAD_VALUE },    { 0, 101.0f, PROTO_E_BAD_VALUE },
+        { 1, 31.0f, PROTO_E_BAD_VALUE },    { 2, 21.0f, PROTO_E_BAD_VALUE },
+        { 2, -11.0f, PROTO_E_BAD_VALUE },   { 3, 16.0f, PROTO_E_BAD_VALUE },
+        { 4, -16.0f, PROTO_E_BAD_VALUE },   { 2, NAN, PROTO_E_BAD_VALUE },
+        { 0, INFINITY, PROTO_E_BAD_VALUE }, { 5, 1.0f, PROTO_E_UNKNOWN_ID },
     };
     const uint32_t v0 = stat(PW_ST_NAK(PROTO_E_BAD_VALUE)),
                    i0 = stat(PW_ST_NAK(PROTO_E_UNKNOWN_ID));
@@ -391,8 +391,7 @@ static void test_harmonic_and_external_pitch_bounds(void **state)
     const frame_t *f = request(PROTO_T_GET_INPUTS, NULL, 0);
     assert_int_equal(f->type, PROTO_T_INPUTS_R);
     assert_true(proto_get_f32(&f->p[PW_INPUTS_HARMONICS + PW_INPUTS_HARMONIC_SIZE + 1]) == 1.0f);
-    assert_true(proto_get_f32(&f->p[PW_INPUTS_HARMONICS + PW_INPUTS_HARMONIC_SIZE + 5]) ==
-                300.0f);
+    assert_true(proto_get_f32(&f->p[PW_INPUTS_HARMONICS + PW_INPUTS_HARMONIC_SIZE + 5]) == 300.0f);
     /* external pitch */
     rotor_get_inputs(&before);
     for (int k = 0; k < 4; k++)
