@@ -46,11 +46,22 @@
  * Every number is parsed strictly (the whole token, finite, in range);
  * anything else is an error (exit status 2).
  * The console (the same commands as on the target) is on stdin/stdout, or
- * on a TCP socket on 127.0.0.1. At the end the per-step budget and the
- * overrun statistics are printed: overruns (the model's step took longer
- * than its period) and, in real time, missed host deadlines (the step
+ * on a TCP socket on 127.0.0.1. In batch mode the text console's input is
+ * looked at every 64 steps (and after the first and the last), not after
+ * every step: a command takes effect within 64 steps of its arrival
+ * (bsp_host.h); the binary protocol, a TCP client and --realtime are read
+ * after every step. At the end the per-step budget and the overrun
+ * statistics are printed. The step and stage times are the executive's:
+ * from the step's start to the end of its last stage, every step, read
+ * with the timebase (ns of CLOCK_MONOTONIC, or TSC counts with --tsc;
+ * nine reads per step, whose cost is in the figures); the background pass
+ * (console, CSV row) is not in them. Overruns: the model's step took
+ * longer than its period. In real time, missed host deadlines (the step
  * fitted in its period but started too late to end by the next deadline:
- * the host woke it late, or a long background pass delayed it).
+ * the host woke it late, or a long background pass delayed it). In batch,
+ * the whole loop (steps and background passes) against the wall clock
+ * and the process's CPU time, as simulated time / that time: the speed a
+ * sweep gets.
  * SIGINT or SIGTERM ends the run after the step and background pass under
  * way: the CSV has whole rows only, the statistics are printed, and the
  * exit status is the usual one (0, or 3 for an unconverged --trim). A
@@ -71,6 +82,7 @@
 #include "bsp.h"
 #include "bsp_host.h"
 #include "control/control.h"
+#include "proto/proto.h"
 #include "rotor/rotor.h"
 #include "trim/trim.h"
 
@@ -117,6 +129,9 @@ static void background(void)
         app_uart_reset();
     }
     app_poll(); /* runs trim_poll() too */
+    /* the binary protocol (and its lock-step link) reads every step; the
+     * text console in batch mode every BSP_HOST_LINE_EVERY steps */
+    bsp_host_line_every_pass(control_uart_owner() == UART_OWNER_BINARY || proto_link_on());
     if (g_trim_on && g_trim_verbose)
         print_trim_progress();
     const rotor_sensors_t *s = rotor_sensors();
@@ -361,8 +376,17 @@ static void print_budget(const bsp_host_timing_t *t, int realtime)
            "(%.4f%%), mean overrun %.3f%%, max overrun %.3f%% of the period\n",
            (unsigned long long)s.overruns, (unsigned long long)s.steps, sum.overrun_frac_ppm / 1e4,
            sum.overrun_mean_ppm / 1e4, sum.overrun_max_ppm / 1e4);
-    if (!realtime)
+    if (!realtime) {
+        /* the whole loop (steps, background passes, the line) against the
+         * clock: the speed a sweep or an FMU gets */
+        const double sim_s = (double)t->ticks / (double)st.rate_hz;
+        const double wall_s = (double)t->wall_ns / 1e9, cpu_s = (double)t->cpu_ns / 1e9;
+        printf("host_sim: batch: %llu ticks = %.3f s simulated in %.3f s wall (%.0fx real "
+               "time), %.3f s CPU (%.0fx per core); the line looked at before %llu passes\n",
+               (unsigned long long)t->ticks, sim_s, wall_s, wall_s > 0 ? sim_s / wall_s : 0.0,
+               cpu_s, cpu_s > 0 ? sim_s / cpu_s : 0.0, (unsigned long long)t->line_looks);
         return;
+    }
     printf("host_sim: missed host deadlines (the step fitted in its period but the host started "
            "it too late to end by the next deadline) %llu of %llu ticks (%.4f%%): %llu behind a "
            "long background pass, %llu woken late\n",

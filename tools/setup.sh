@@ -16,6 +16,7 @@ PACKAGES=(
   clang-14 libclang-rt-14-dev      # libFuzzer + sanitizers for the protocol fuzz test
   cppcheck clang-tidy-14           # make lint (tools/lint)
   clang-format-14                  # make format, format-check (.clang-format)
+  strace                           # tests/host_sim/test_batch_line.sh: system calls per step
 )
 
 missing=()

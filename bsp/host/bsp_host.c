@@ -34,17 +34,28 @@ static int g_in_fd = 0, g_out_fd = 1;
 static int g_tsc;
 static uint32_t g_tsc_hz;
 static uint32_t g_rx_dropped;
+/* the line is looked at before this background pass (bsp_host.h); 1
+ * outside bsp_host_run(), for tests that call the UART directly */
+static int g_line_open = 1;
+static int g_line_every_pass; /* bsp_host_line_every_pass() */
 
 const char *bsp_board_name(void)
 {
     return "host";
 }
 
-static uint64_t mono_ns(void)
+static uint64_t clock_ns(clockid_t id)
 {
     struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
+    clock_gettime(id, &ts);
     return (uint64_t)ts.tv_sec * 1000000000u + (uint64_t)ts.tv_nsec;
+}
+
+/* CLOCK_MONOTONIC: read in the vDSO (no system call) on Linux with a
+ * TSC-based clocksource (tsc, kvm-clock) */
+static uint64_t mono_ns(void)
+{
+    return clock_ns(CLOCK_MONOTONIC);
 }
 
 #if defined(__x86_64__) || defined(__i386__)
@@ -334,6 +345,39 @@ static void sleep_until(uint64_t t_ns)
     }
 }
 
+void bsp_host_line_every_pass(int on)
+{
+    g_line_every_pass = on != 0;
+}
+
+/* One real-time tick: wait for its deadline, run it, account for it.
+ * Returns 0 if a stop signal came before the step began. */
+static int tick_realtime(pacer_t *pacer, uint64_t *due, uint64_t *due_next,
+                         bsp_host_timing_t *timing)
+{
+    int behind = 0;
+    if (mono_ns() >= *due)
+        behind = 1; /* the last pass ran into this period */
+    else
+        sleep_until(*due);
+    if (g_stop_sig)
+        return 0; /* no step begun */
+    const uint64_t t0 = mono_ns();
+    g_tick();
+    const uint64_t t1 = mono_ns();
+    const uint64_t late = t0 > *due ? t0 - *due : 0;
+    timing->late_sum_ns += late;
+    if (late > timing->late_max_ns)
+        timing->late_max_ns = late;
+    if (t1 > *due_next && t1 - t0 <= *due_next - *due) {
+        timing->missed++;
+        timing->missed_behind += (uint64_t)behind;
+    }
+    *due = *due_next;
+    *due_next += pacer_next(pacer);
+    return 1;
+}
+
 void bsp_host_run(bsp_host_mode_t mode, uint64_t steps, void (*background)(void),
                   bsp_host_timing_t *timing)
 {
@@ -343,38 +387,33 @@ void bsp_host_run(bsp_host_mode_t mode, uint64_t steps, void (*background)(void)
     if (pacer_init(&pacer, 1000000000u, g_rate) != 0)
         return;
     const int rt = mode == BSP_HOST_REALTIME;
-    uint64_t due = mono_ns() + pacer_next(&pacer); /* this step's deadline */
-    uint64_t due_next = due + pacer_next(&pacer);  /* its result's: the next step's */
+    const uint64_t start = mono_ns(), cpu_start = clock_ns(CLOCK_PROCESS_CPUTIME_ID);
+    uint64_t due = start + pacer_next(&pacer);    /* this step's deadline */
+    uint64_t due_next = due + pacer_next(&pacer); /* its result's: the next step's */
+    unsigned countdown = 1;                       /* passes to the next look in batch mode */
     for (uint64_t i = 0; i < steps && g_tick != NULL && !g_stop_sig; i++) {
-        int behind = 0;
         if (rt) {
-            if (mono_ns() >= due)
-                behind = 1; /* the last pass ran into this period */
-            else
-                sleep_until(due);
-            if (g_stop_sig)
-                break; /* no step begun */
+            if (!tick_realtime(&pacer, &due, &due_next, timing))
+                break;
+        } else {
+            g_tick();
         }
-        const uint64_t t0 = mono_ns();
-        g_tick();
-        const uint64_t t1 = mono_ns();
         timing->ticks++;
-        if (rt) {
-            const uint64_t late = t0 > due ? t0 - due : 0;
-            timing->late_sum_ns += late;
-            if (late > timing->late_max_ns)
-                timing->late_max_ns = late;
-            if (t1 > due_next && t1 - t0 <= due_next - due) {
-                timing->missed++;
-                timing->missed_behind += (uint64_t)behind;
-            }
-            due = due_next;
-            due_next += pacer_next(&pacer);
+        /* batch: the line every BSP_HOST_LINE_EVERY passes and at the last
+         * one, unless someone on it needs every step (bsp_host.h) */
+        g_line_open = rt || g_line_every_pass || g_client >= 0 || --countdown == 0 ||
+                      i + 1 == steps;
+        if (g_line_open) {
+            countdown = BSP_HOST_LINE_EVERY;
+            timing->line_looks++;
+            line_poll();
         }
-        line_poll();
         if (background)
             background();
     }
+    g_line_open = 1;
+    timing->wall_ns = mono_ns() - start;
+    timing->cpu_ns = clock_ns(CLOCK_PROCESS_CPUTIME_ID) - cpu_start;
     if (g_stop_sig)
         line_nonblocking(); /* what host_sim prints at the end, too */
 }
@@ -412,8 +451,8 @@ size_t bsp_uart_write(const void *buf, size_t n)
 
 size_t bsp_uart_read(void *buf, size_t n)
 {
-    if (g_in_fd < 0)
-        return 0;
+    if (g_in_fd < 0 || !g_line_open)
+        return 0; /* batch mode: not looked at before this pass */
     struct pollfd pfd = { .fd = g_in_fd, .events = POLLIN };
     if (poll(&pfd, 1, 0) <= 0 || !(pfd.revents & (POLLIN | POLLHUP | POLLERR)))
         return 0;

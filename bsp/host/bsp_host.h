@@ -64,17 +64,39 @@ int bsp_host_stop_signal(void);
  *           already past (the second cause);
  *   late_*: how long after its deadline each step started. */
 typedef struct {
-    uint64_t ticks; /* timer ticks run */
+    uint64_t ticks;      /* timer ticks run */
+    uint64_t line_looks; /* background passes before which the line was looked at */
+    uint64_t wall_ns;    /* CLOCK_MONOTONIC from before the first tick to after the last pass */
+    uint64_t cpu_ns;     /* the process's CPU time (user + system) over the same span */
     uint64_t missed;
     uint64_t missed_behind;
     uint64_t late_max_ns;
     uint64_t late_sum_ns;
 } bsp_host_timing_t;
 
+/* Batch mode looks at the line (the UART's input, and a TCP listener's
+ * waiting clients) before every BSP_HOST_LINE_EVERY-th background pass
+ * only, the first and the last pass of bsp_host_run() included: a poll()
+ * is a system call of about 1.2 us on this VM, as long as the model's
+ * whole step (docs/PERFORMANCE.md, "host batch speed").
+ * A console command piped into a batch run therefore takes effect within
+ * BSP_HOST_LINE_EVERY steps of its arrival instead of at the next step
+ * (64 steps: 61 ms of simulated time at 1050 Hz, about 60 us of wall time
+ * at 1000x real time); when it arrives was never tied to a step number.
+ * The line is looked at before every pass in real-time mode, while a TCP
+ * client is connected, and while bsp_host_line_every_pass(1) is set (the
+ * application sets it while the binary protocol owns the line: the
+ * lock-step link needs each command read as soon as it is there). */
+#define BSP_HOST_LINE_EVERY 64u
+void bsp_host_line_every_pass(int on);
+
 /* Run up to `steps` timer ticks (each calls the tick function given to
- * bsp_step_timer_start, then accepts or drops a TCP client, then calls
- * background(), the background loop pass); fewer if a stop signal came
- * (bsp_host_stop_signal) or the step timer was stopped. */
+ * bsp_step_timer_start, then, when the line is looked at (above), accepts
+ * or drops a TCP client, then calls background(), the background loop
+ * pass, whose UART reads find nothing when the line is not looked at);
+ * fewer if a stop signal came (bsp_host_stop_signal) or the step timer was
+ * stopped. The clock is read for the real-time accounting in real-time
+ * mode only; the executive's step and stage times read it themselves. */
 void bsp_host_run(bsp_host_mode_t mode, uint64_t steps, void (*background)(void),
                   bsp_host_timing_t *timing);
 

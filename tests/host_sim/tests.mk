@@ -1,9 +1,10 @@
 # host_sim: command line (test_cli.sh), the --tcp server (test_tcp_server.sh),
 # --realtime's stop on SIGINT/SIGTERM and its timing summary
 # (test_realtime_stop.sh), configuration changes over the binary protocol
-# (test_proto_config, against host_sim and soft_blade_sim).
+# (test_proto_config, against host_sim and soft_blade_sim), the batch
+# loop's line looked at every 64 passes (test_batch_line.sh, uses strace).
 TEST_SCRIPTS += tests/host_sim/test_cli.sh tests/host_sim/test_tcp_server.sh \
-                tests/host_sim/test_realtime_stop.sh
+                tests/host_sim/test_realtime_stop.sh tests/host_sim/test_batch_line.sh
 
 # The application on the host shim with a blade that has no equilibrium
 # below 700 rpm: an IC that fails for a legal rotor speed.
