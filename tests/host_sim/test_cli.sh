@@ -17,7 +17,7 @@ done
 # operator inputs given (host_sim configures a copy of it; rotorctl's save
 # wrote "scenario a" for scenario b before)
 for sc in a:0 b:1 c:2 d:3; do
-  got=$(printf 'get scenario\nexit\n' | "$B/host_sim" --scenario "${sc%%:*}" --collective 7 --quiet 2>/dev/null \
+  got=$(printf 'get scenario\nexit\n' | "$B/host_sim" --scenario "${sc%%:*}" --collective 7 --quiet --steps 40000000 2>/dev/null \
         | sed -n 's/^param scenario=\([0-9]*\).*/\1/p')
   [ "$got" = "${sc##*:}" ] || { echo "FAIL: --scenario ${sc%%:*}: parameter scenario = '$got'"; exit 1; }
 done

@@ -16,7 +16,9 @@ rho 1.1
 tunnel 30         # m/s
 collective 7.5    # deg
 CFG
-ask() { printf '%s\nexit\n' "$2" | "$B/host_sim" --config "$1" --quiet "${@:3}" 2>/dev/null; }
+# a long batch run that `exit` ends: the commands are read whenever they
+# arrive (a batch run of a fixed length does not wait for its input)
+ask() { printf '%s\nexit\n' "$2" | "$B/host_sim" --config "$1" --quiet --steps 40000000 "${@:3}" 2>/dev/null; }
 out=$(ask "$T/op.cfg" $'status\nget rho\nget scenario')
 echo "$out" | grep -q "status scenario=c rpm=1000 steps_per_rev=60" || fail "scenario/rpm not from the file: $out"
 echo "$out" | grep -q "param rho=1.100000" || fail "rho not from the file"

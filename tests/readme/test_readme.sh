@@ -142,7 +142,7 @@ else
 fi
 
 # --- the console table: every command is one the console knows ------------
-help=$(printf 'help\nexit\n' | build/host_sim --quiet 2> /dev/null)
+help=$(printf 'help\nexit\n' | build/host_sim --quiet --steps 40000000 2> /dev/null) # `exit` ends it
 while IFS= read -r c; do
   word=${c%% *}
   if echo "$help" | grep -q "^help  *$word\b\|^$word\b\|[ \`]$word\b"; then

@@ -47,7 +47,10 @@ bare=$(echo "$got" | tr ',' '\n' | grep -vE '_(deg|m|N|Nm|W|m_s)$' | tr '\n' ' '
 
 # the firmware's text stream (here host_sim's console) decoded by sensorcmp:
 # the same header, and psi in deg (60 steps/rev: 6 deg per step, exact)
-printf 'stream 1 3\n' | "$B/host_sim" --scenario b --steps 10 --quiet > "$T/stream.log" 2>/dev/null
+# (a batch run does not wait for its input: a long one, ended by `exit` once
+# the three records are out, whenever the pipe delivers the commands)
+(printf 'stream 1 3\n'; sleep 1; printf 'exit\n') |
+  "$B/host_sim" --scenario b --steps 40000000 --quiet > "$T/stream.log" 2>/dev/null
 "$B/tools/sensorcmp" decode "$T/stream.log" > "$T/dec.csv" 2>/dev/null || { echo "FAIL: sensorcmp decode"; exit 1; }
 if [ "$(head -1 "$T/dec.csv")" = "$want" ]; then
   echo "sensorcmp decode header: as host_sim's"
