@@ -119,6 +119,7 @@ include $(sort $(wildcard firmware/*/module.mk))
 include bsp/$(BOARD)/board.mk
 include bsp/host/board.mk
 include host_sim/host_sim.mk
+include fmu/fmu.mk
 include $(sort $(wildcard tools/*/tool.mk))
 include $(sort $(wildcard tests/*/tests.mk))
 
