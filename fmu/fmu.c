@@ -227,7 +227,7 @@ static fmi2Status ensure_ic(inst_t *c)
     if (call(c, &q, &r) != 0)
         return fmi2Fatal;
     if (r.rc != FMU_RC_OK)
-        return refuse(c, "%s", r.msg);
+        return refuse(c, "the IC was refused: %s", r.msg);
     take_state(c, &r);
     c->ic_valid = 1;
     c->steps = 0;
@@ -236,7 +236,7 @@ static fmi2Status ensure_ic(inst_t *c)
 }
 
 /* Would the worker accept these parameters and inputs before the IC? */
-static fmi2Status check(inst_t *c, int32_t scenario, int32_t rpm, int32_t spr,
+static fmi2Status check(inst_t *c, const char *fn, int32_t scenario, int32_t rpm, int32_t spr,
                         const double in[FMU_N_INPUTS], uint32_t given)
 {
     fmu_req_t q;
@@ -255,7 +255,7 @@ static fmi2Status check(inst_t *c, int32_t scenario, int32_t rpm, int32_t spr,
     c->steps_per_rev = p0;
     if (rc != 0)
         return fmi2Fatal;
-    return r.rc == FMU_RC_OK ? fmi2OK : refuse(c, "%s", r.msg);
+    return r.rc == FMU_RC_OK ? fmi2OK : refuse(c, "%s: %s", fn, r.msg);
 }
 
 static double now(const inst_t *c)
@@ -498,7 +498,8 @@ fmi2Status fmi2SetReal(fmi2Component comp, const fmi2ValueReference vr[], size_t
     if (c->state != ST_STEPPING) {
         /* before the IC: checked against the scenario, used by the IC */
         const uint32_t given = c->in_given | changed;
-        const fmi2Status s = check(c, c->scenario, c->rpm, c->steps_per_rev, in, given);
+        const fmi2Status s = check(c, "fmi2SetReal", c->scenario, c->rpm, c->steps_per_rev, in,
+                                   given);
         if (s != fmi2OK)
             return s;
         memcpy(c->in, in, sizeof in);
@@ -572,7 +573,7 @@ fmi2Status fmi2SetInteger(fmi2Component comp, const fmi2ValueReference vr[], siz
     int32_t p[3] = { c->scenario, c->rpm, c->steps_per_rev };
     for (size_t k = 0; k < nvr; k++)
         p[vr[k] - FMU_VR_SCENARIO] = value[k];
-    const fmi2Status s = check(c, p[0], p[1], p[2], c->in, c->in_given);
+    const fmi2Status s = check(c, "fmi2SetInteger", p[0], p[1], p[2], c->in, c->in_given);
     if (s != fmi2OK)
         return s;
     if (p[0] != c->scenario || p[1] != c->rpm || p[2] != c->steps_per_rev)
@@ -644,11 +645,17 @@ fmi2Status fmi2DoStep(fmi2Component comp, fmi2Real currentCommunicationPoint,
     const double n = floor(n_real + 0.5);
     if (!(h > 0.0) || !(n >= 1.0) || n > 4294967295.0 || !(fabs(h - n * T) <= 1e-9 * h)) {
         const double below = fmax(floor(n_real), 1.0), above = fmax(ceil(n_real), 1.0);
+        char near[128];
+        if (below == above)
+            snprintf(near, sizeof near, "%.17g s (%.0f step) is", below * T, below);
+        else
+            snprintf(near, sizeof near, "%.17g s or %.17g s (%.0f or %.0f steps) are", below * T,
+                     above * T, below, above);
         return refuse(c,
                       "fmi2DoStep: communication step size %.17g s refused: it must be a whole "
                       "multiple of the model step 60 / (%d rpm x %d steps/rev) = %.17g s "
-                      "(relative tolerance 1e-9); %.17g s or %.17g s are (%.0f, %.0f steps)",
-                      h, (int)c->rpm, (int)c->steps_per_rev, T, below * T, above * T, below, above);
+                      "(relative tolerance 1e-9); %s",
+                      h, (int)c->rpm, (int)c->steps_per_rev, T, near);
     }
     if (c->stop_defined && t + h > c->t_stop + 1e-9 * fmax(fabs(c->t_stop), T))
         return refuse(c, "fmi2DoStep: %.17g s + %.17g s passes the stop time %.17g s", t, h,

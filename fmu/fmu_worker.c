@@ -142,7 +142,7 @@ static int input_refused(const pitch_in_t *base, unsigned i, double v, const cha
         return 0;
     double lo, hi;
     if (fmu_input_range(base, i, &lo, &hi) == 0)
-        say(r, FMU_RC_REFUSED, "input %s = %g %s refused: %s, range %.9g..%.9g %s", f->name, v,
+        say(r, FMU_RC_REFUSED, "input %s = %g %s refused: %s, range %.6g..%.6g %s", f->name, v,
             f->unit, why, lo, hi, f->unit);
     else
         say(r, FMU_RC_REFUSED, "input %s = %g %s refused: %s", f->name, v, f->unit, why);
@@ -196,7 +196,7 @@ static void op_init(const fmu_req_t *q, fmu_resp_t *r)
     control_configure(&cfg, &g_scenario);
     const int rc = app_init(0);
     if (rc != CONTROL_OK) {
-        say(r, FMU_RC_REFUSED, "IC refused: %s", control_error_text(rc));
+        say(r, FMU_RC_REFUSED, "%s", control_error_text(rc));
         return;
     }
     report_set(0);

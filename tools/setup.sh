@@ -17,6 +17,7 @@ PACKAGES=(
   clang-14 libclang-rt-14-dev      # libFuzzer + sanitizers for the protocol fuzz test
   cppcheck clang-tidy-14           # make lint (tools/lint)
   clang-format-14                  # make format, format-check (.clang-format)
+  libxml2-dev zip unzip            # make fmu (zip); the FMU importer test (libxml2, unzip)
 )
 
 missing=()
