@@ -22,7 +22,6 @@
 
 #include "fmi2/fmi2Functions.h"
 
-extern char **environ;
 
 #define WORKER_NAME "rtrotor_worker"
 

@@ -11,7 +11,6 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-extern char **environ;
 
 int fmu_unpack(const char *fmu, char *dir, size_t dir_n, char *err, size_t err_n)
 {
