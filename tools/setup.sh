@@ -18,6 +18,7 @@ PACKAGES=(
   cppcheck clang-tidy-14           # make lint (tools/lint)
   clang-format-14                  # make format, format-check (.clang-format)
   strace                           # tests/host_sim/test_batch_line.sh: system calls per step
+  libxml2-dev zip unzip            # make fmu (zip); the FMU importer test (libxml2, unzip)
 )
 
 missing=()
