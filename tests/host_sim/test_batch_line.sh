@@ -26,13 +26,14 @@ cleanup() {
   rm -rf "$tmp"
 }
 trap cleanup EXIT
+trap 'exit 1' INT TERM # the EXIT trap then ends the pipe holder too
 fail() { echo "FAIL: $*"; exit 1; }
 command -v strace > /dev/null || fail "strace is not installed (make setup)"
 looks() { sed -n 's/^host_sim: batch: .* looked at before \([0-9]*\) passes$/\1/p' "$1"; }
 
 # 1. poll()s on an open, empty pipe
 mkfifo "$tmp/in"
-sleep 600 > "$tmp/in" &
+sleep 120 > "$tmp/in" &
 pids+=($!)
 strace -qq -o "$tmp/trace" -e trace=poll,ppoll,select,pselect6 \
   "$SIM" --batch --steps 6400 --quiet < "$tmp/in" > "$tmp/out1" 2> "$tmp/err1" \
