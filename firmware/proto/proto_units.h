@@ -47,7 +47,7 @@ static inline float proto_rad_to_deg(real_t rad)
     for (int k = -3; k <= 3; k++) {
         /* neighbours within the same sign and exponent range (the bit
          * pattern of an f32 of one sign is monotonic in its value) */
-        const uint32_t u = (uint32_t)((int32_t)u0 + k);
+        const uint32_t u = u0 + (uint32_t)k; /* modulo 2^32: -0.0f - 1 wraps, then skipped */
         if ((u ^ u0) & 0x80000000u)
             continue;
         float c;

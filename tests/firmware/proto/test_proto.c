@@ -271,6 +271,14 @@ static void set_op(uint8_t id, float v, uint8_t *buf)
 static void test_angle_units(void **state)
 {
     (void)state;
+    /* the ends of the f32 bit patterns: +-0 and the smallest subnormals
+     * (the neighbour search must not step across the sign; -0 once
+     * overflowed its int32 index, found by the fuzzer) */
+    static const float edge[] = { 0.0f, -0.0f, 1e-45f, -1e-45f };
+    for (size_t i = 0; i < sizeof edge / sizeof edge[0]; i++) {
+        const real_t r = proto_deg_to_rad(edge[i]);
+        assert_true(proto_deg_to_rad(proto_rad_to_deg(r)) == r);
+    }
     unsigned n_exact = 0, n = 0;
     for (float x = 7.0f; x < 16.0f; x = nextafterf(x, 16.0f)) {
         const real_t r = proto_deg_to_rad(x);
