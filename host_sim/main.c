@@ -91,6 +91,7 @@
 #include "bsp.h"
 #include "bsp_host.h"
 #include "config.h"
+#include "opcfg/opcfg.h"
 #include "control/control.h"
 #include "proto/proto.h"
 #include "rotor/rotor.h"
@@ -208,11 +209,12 @@ static void usage(void)
 }
 
 /* A real number: the whole token, finite, in lo..hi; otherwise exit 2. */
+/* Command-line numbers by the one strict grammar of the host tools
+ * (tools/opcfg: the whole word, decimal, finite; no hex, no blanks). */
 static double parse_real(const char *opt, const char *v, double lo, double hi)
 {
-    char *end;
-    const double x = strtod(v ? v : "", &end);
-    if (v == NULL || *v == '\0' || *end != '\0' || !isfinite(x) || x < lo || x > hi) {
+    double x;
+    if (v == NULL || opcfg_number(v, &x) != 0 || x < lo || x > hi) {
         fprintf(stderr, "host_sim: %s needs a number in %g..%g, not '%s'\n", opt, lo, hi,
                 v ? v : "");
         exit(2);
@@ -222,13 +224,13 @@ static double parse_real(const char *opt, const char *v, double lo, double hi)
 
 static unsigned long parse_ul(const char *opt, const char *v, unsigned long lo, unsigned long hi)
 {
-    char *end;
-    unsigned long x = strtoul(v ? v : "", &end, 10);
-    if (v == NULL || *v == '\0' || *v == '-' || *end != '\0' || x < lo || x > hi) {
+    long x;
+    if (v == NULL || opcfg_integer(v, &x) != 0 || x < 0 || (unsigned long)x < lo ||
+        (unsigned long)x > hi) {
         fprintf(stderr, "host_sim: %s needs an integer in %lu..%lu\n", opt, lo, hi);
         exit(2);
     }
-    return x;
+    return (unsigned long)x;
 }
 
 /* --trim thrust=N[,moments|,flap|,fx=F][,key=value...]: a trim request

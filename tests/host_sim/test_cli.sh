@@ -12,6 +12,14 @@ for bad in 100 59 241 0; do
   [ $rc -eq 2 ] || { echo "FAIL: --steps-per-rev $bad: exit status $rc"; exit 1; }
   echo "$err" | grep -q "60, 120 or 240" || { echo "FAIL: --steps-per-rev $bad: no allowed values in: $err"; exit 1; }
 done
+# numbers by the strict grammar (the whole word, decimal, finite): strtod
+# took hex and leading blanks before
+for bad in 0x10 " 9" 9,5 nine inf 1e400; do
+  "$B/host_sim" --collective "$bad" --steps 1 --quiet > /dev/null 2>&1; rc=$?
+  [ $rc -eq 2 ] || { echo "FAIL: --collective '$bad': exit status $rc"; exit 1; }
+done
+"$B/host_sim" --steps 0x10 --quiet > /dev/null 2>&1 && { echo "FAIL: --steps 0x10 accepted"; exit 1; }
+"$B/host_sim" --collective -2.5 --steps 1 --quiet > /dev/null 2>&1 || { echo "FAIL: --collective -2.5 refused"; exit 1; }
 "$B/host_sim" --steps-per-rev 120 --steps 10 --quiet > /dev/null 2>&1 || { echo "FAIL: --steps-per-rev 120 refused"; exit 1; }
 # the scenario parameter names the scenario host_sim runs, also with
 # operator inputs given (host_sim configures a copy of it; rotorctl's save
