@@ -6,6 +6,7 @@
 #include "bsp.h"
 #include "control/limits.h"
 #include "core/consts.h"
+#include "core/fmt.h"
 #include "math/trig.h"
 #include "rotor/rotor.h"
 
@@ -32,22 +33,17 @@ static uint32_t g_seen_step, g_polled_step;
  * IC could overwrite the reason. */
 static char g_ic_text[CONTROL_TEXT_MAX] = "initial-condition computation failed";
 
-static unsigned append(char *dst, unsigned at, unsigned cap, const char *src)
-{
-    while (*src != '\0' && at + 1 < cap)
-        dst[at++] = *src++;
-    dst[at] = '\0';
-    return at;
-}
-
 static void note_ic_failure(const char *why, const char *tail)
 {
-    unsigned n = append(g_ic_text, 0, sizeof g_ic_text, "initial-condition computation failed");
+    fmt_t f;
+    fmt_init(&f, g_ic_text, sizeof g_ic_text);
+    fmt_str(&f, "initial-condition computation failed");
     if (why[0] != '\0') {
-        n = append(g_ic_text, n, sizeof g_ic_text, " in ");
-        n = append(g_ic_text, n, sizeof g_ic_text, why);
+        fmt_str(&f, " in ");
+        fmt_str(&f, why);
     }
-    (void)append(g_ic_text, n, sizeof g_ic_text, tail);
+    fmt_str(&f, tail);
+    (void)fmt_cstr(&f); /* a cut sentence ends in '~' */
 }
 
 const char *control_error_text(int rc)

@@ -1,8 +1,6 @@
 # The binary protocol end to end: a cmocka test that starts host_sim on a
 # pair of pipes and talks to it through tools/link, the client of every tool.
-PROTO_CLIENT_SRCS := tools/link/link.c firmware/proto/proto_codec.c
-PROTO_CLIENT_DEPS := $(PROTO_CLIENT_SRCS) tools/link/link.h firmware/proto/proto_codec.h firmware/proto/proto.h \
-             firmware/proto/proto_wire.h
+# PROTO_CLIENT_SRCS, PROTO_CLIENT_DEPS: tools/link/tool.mk
 PROTO_E2E := $(TEST_DIR)/proto/test_proto_e2e
 $(PROTO_E2E): tests/proto/test_proto_e2e.c $(PROTO_CLIENT_DEPS)
 	@mkdir -p $(dir $@)
